@@ -1,0 +1,68 @@
+# WETGRAN: wet granular materials for LAMMPS.
+#
+#   cmake -S . -B build -DLAMMPS_SOURCE_DIR=<lammps>/src [-DLAMMPS_BINARY_DIR=<stock build>]
+#
+# builds build/wetgranplugin.so (for `plugin load` into a LAMMPS of the same version) and,
+# with WETGRAN_BUILD_LMP=ON (default), build/lmp: that LAMMPS with every WETGRAN style
+# compiled in, from the same sources. tools/setup.sh does all of it on a fresh machine.
+cmake_minimum_required(VERSION 3.20)
+project(wetgran VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "The src/ folder of a LAMMPS source tree")
+set(LAMMPS_BINARY_DIR "" CACHE PATH "A LAMMPS build without WETGRAN (lmp, liblammps) the tests load the plugin into")
+option(WETGRAN_BUILD_LMP "Also build build/lmp: LAMMPS with WETGRAN compiled in" ON)
+option(WETGRAN_TESTS "Build the test suite" ON)
+
+if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/version.h")
+  message(FATAL_ERROR "Set LAMMPS_SOURCE_DIR to the src/ folder of a LAMMPS tree "
+    "(tools/setup.sh fetches the pinned one), got '${LAMMPS_SOURCE_DIR}'")
+endif()
+get_filename_component(LAMMPS_SOURCE_DIR "${LAMMPS_SOURCE_DIR}" ABSOLUTE)
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lammps_version REGEX "LAMMPS_VERSION")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" LAMMPS_VERSION_STRING "${_lammps_version}")
+message(STATUS "WETGRAN against LAMMPS ${LAMMPS_VERSION_STRING} in ${LAMMPS_SOURCE_DIR}")
+
+set(MPI_CXX_SKIP_MPICXX TRUE)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+
+set(WETGRAN_PACKAGE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/PKG-WETGRAN)
+file(GLOB WETGRAN_SOURCES CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/[^.]*.cpp)
+file(GLOB WETGRAN_STYLE_HEADERS CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/pair_*.h
+  ${WETGRAN_PACKAGE_DIR}/fix_*.h ${WETGRAN_PACKAGE_DIR}/compute_*.h)
+
+# the style list shared by the plugin and the compiled-in build
+set(_style_includes "")
+foreach(_header ${WETGRAN_STYLE_HEADERS})
+  get_filename_component(_name ${_header} NAME)
+  string(APPEND _style_includes "#include \"${_name}\"\n")
+endforeach()
+set(WETGRAN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+file(WRITE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp "${_style_includes}")
+file(COPY_FILE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp
+  ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h ONLY_IF_DIFFERENT)
+
+# --- the plugin -------------------------------------------------------------
+add_library(wetgranplugin MODULE ${WETGRAN_SOURCES} ${WETGRAN_PACKAGE_DIR}/plugin/wetgranplugin.cpp)
+target_include_directories(wetgranplugin PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRAN_GENERATED_DIR}
+  ${LAMMPS_SOURCE_DIR})
+target_compile_definitions(wetgranplugin PRIVATE LAMMPS_SMALLBIG)
+target_link_libraries(wetgranplugin PRIVATE MPI::MPI_CXX)
+set_target_properties(wetgranplugin PROPERTIES PREFIX "" SUFFIX ".so"
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# --- LAMMPS with WETGRAN compiled in ------------------------------------------
+if(WETGRAN_BUILD_LMP)
+  include(cmake/WetgranCompiledIn.cmake)
+endif()
+
+if(WETGRAN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# Builds LAMMPS from LAMMPS_SOURCE_DIR with the WETGRAN package added, the way LAMMPS adds
+# its own packages: the package folder's styles are registered, its sources join the
+# `lammps` target and the style headers are generated again. No source is copied.
+# The result: build/lmp and build/liblammps.so.
+
+include(${CMAKE_CURRENT_LIST_DIR}/LammpsOptions.cmake)
+
+get_filename_component(_lammps_cmake_dir ${LAMMPS_SOURCE_DIR}/../cmake ABSOLUTE)
+add_subdirectory(${_lammps_cmake_dir} ${CMAKE_BINARY_DIR}/lammps)
+
+RegisterStyles(${WETGRAN_PACKAGE_DIR})
+RegisterPackages(${WETGRAN_PACKAGE_DIR})
+target_sources(lammps PRIVATE ${WETGRAN_SOURCES})
+# the package headers name the style headers as <package folder>/<file>
+target_include_directories(lammps PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRAN_PACKAGE_DIR}/..)
+GenerateStyleHeaders(${CMAKE_BINARY_DIR}/lammps/styles)
+GeneratePackagesHeaders(${CMAKE_BINARY_DIR}/lammps/styles)
+
+set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_target_properties(lammps PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,847 @@
+/* ----------------------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   pair_style wetgran (MODEL.md section 2, doc/pair_wetgran.rst)
+------------------------------------------------------------------------- */
+
+#include "pair_wetgran.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+#include "wetgran_mechanisms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::Wetgran;
+
+static constexpr int SINGLE_VALUES = 8;    // F_N, F_Ne, F_cap, |F_T|, h, bridge, |Gamma_R|, |Gamma_P|
+static constexpr int RADIUS_SAMPLES = 9;    // radii sampled per type when bounding D_r
+
+static constexpr double NO_RADIUS = std::numeric_limits<double>::max();    // no grain of a type
+
+static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX_ID) + "_DUMMY";
+
+/* ---------------------------------------------------------------------- */
+
+PairWetgran::PairWetgran(LAMMPS *lmp) :
+    Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
+    surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
+    normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
+    rpr_on(false), smallest_radius(0.0), fix_history(nullptr), neighprev(0)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  nondefault_history_transfer = 1;    // parity per slot, see HistoryLayout
+  single_extra = SINGLE_VALUES;
+  svector = new double[SINGLE_VALUES];
+
+  // placeholder that keeps the history fix at this position in the fix list
+  modify->add_fix(HISTORY_DUMMY_ID + " all DUMMY");
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairWetgran::~PairWetgran()
+{
+  if (copymode) return;
+  delete[] svector;
+  const std::string id = fix_history ? HISTORY_FIX_ID : HISTORY_DUMMY_ID;
+  if (modify->get_fix_by_id(id)) modify->delete_fix(id);
+
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(surface_tension);
+    memory->destroy(damping_ratio);
+    memory->destroy(friction_coeff);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(cut, n, n, "pair:cut");
+  memory->create(surface_tension, n, n, "pair:surface_tension");
+  memory->create(damping_ratio, n, n, "pair:damping_ratio");
+  memory->create(friction_coeff, n, n, "pair:friction_coeff");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      cut[i][j] = surface_tension[i][j] = damping_ratio[i][j] = friction_coeff[i][j] = 0.0;
+    }
+  coeffs.assign(n * n, Coeff());
+  params.assign(n * n, PairParams());
+  minrad.assign(n, 0.0);
+  maxrad.assign(n, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style wetgran [cutoff <distance>]
+------------------------------------------------------------------------- */
+
+void PairWetgran::settings(int narg, char **arg)
+{
+  cutoff_user = 0.0;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "cutoff") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wetgran cutoff", error);
+      if (!utils::is_double(arg[iarg + 1]))
+        error->all(FLERR, "Pair style wetgran: 'cutoff' expects a number, got '{}'",
+                   arg[iarg + 1]);
+      cutoff_user = std::stod(arg[iarg + 1]);
+      if (cutoff_user <= 0.0)
+        error->all(FLERR, "Pair style wetgran: 'cutoff' must be > 0, got {}", cutoff_user);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Pair style wetgran: unknown keyword '{}' (expected cutoff)", key);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J [file <path>] <group> ...
+------------------------------------------------------------------------- */
+
+void PairWetgran::coeff(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff (wetgran)", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  std::vector<std::string> words(arg + 2, arg + narg);
+  Coeff c;
+  size_t first = 0;
+  if (words[0] == "file") {
+    if (words.size() < 2) utils::missing_cmd_args(FLERR, "pair_coeff wetgran file", error);
+    const std::string path = words[1];
+    std::string text;
+    if (comm->me == 0) {
+      FILE *fp = utils::open_potential(path, lmp, nullptr);
+      if (!fp) error->one(FLERR, "Pair wetgran: cannot open material file '{}'", path);
+      char buf[4096];
+      while (fgets(buf, sizeof(buf), fp)) {
+        std::string line = utils::trim_comment(buf);
+        text += line + " ";
+      }
+      fclose(fp);
+    }
+    int n = text.size();
+    MPI_Bcast(&n, 1, MPI_INT, 0, world);
+    text.resize(n);
+    MPI_Bcast(&text[0], n, MPI_CHAR, 0, world);
+    std::vector<std::string> seen;
+    parse_groups(utils::split_words(text), 0, c, seen, "material file " + path, error);
+    first = 2;
+  }
+  std::vector<std::string> seen;
+  parse_groups(words, first, c, seen, fmt::format("pair_coeff {} {}", arg[0], arg[1]), error);
+
+  if (c.normal == NormalLaw::UNSET)
+    error->all(FLERR,
+               "Pair wetgran: pair_coeff {} {} needs a 'normal' group (normal hertz E <E> nu "
+               "<nu> or normal linear kn <K_N>)",
+               arg[0], arg[1]);
+  if (c.normal == NormalLaw::HERTZ && c.kt_mode == TangentialStiffness::CONSTANT)
+    error->all(FLERR,
+               "Pair wetgran: pair_coeff {} {}: 'friction kt' needs 'normal linear'; "
+               "with 'normal hertz' K_T follows K_N, set its ratio with 'friction ktratio'",
+               arg[0], arg[1]);
+
+  int count = 0;
+  const int nt = atom->ntypes + 1;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
+      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
+      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
+      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients" + utils::errorurl(21));
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION>
+void PairWetgran::bind_kernels(bool rpr)
+{
+  if (rpr) {
+    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, true>;
+    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, true>;
+  } else {
+    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, false>;
+    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, false>;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair wetgran requires atom attributes radius, rmass, omega and torque "
+               "(e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR,
+               "Pair wetgran requires ghost atoms to store velocities: use 'comm_modify vel yes'");
+
+  // one normal law and one capillary law for all type pairs: they select the kernel
+
+  const int ntypes = atom->ntypes;
+  const int nt = ntypes + 1;
+  normal_law = NormalLaw::UNSET;
+  capillary_law = CapillaryLaw::NONE;
+  friction_on = rpr_on = false;
+  bool scaled_default = false;
+  int ni = 0, nj = 0, ci = 0, cj = 0;
+  for (int i = 1; i <= ntypes; i++) {
+    for (int j = i; j <= ntypes; j++) {
+      if (!setflag[i][j]) continue;
+      const Coeff &c = coeffs[i * nt + j];
+      if (normal_law == NormalLaw::UNSET) {
+        normal_law = c.normal;
+        ni = i;
+        nj = j;
+      } else if (c.normal != normal_law) {
+        error->all(FLERR,
+                   "Pair wetgran: types {} {} and {} {} use different normal laws; all type "
+                   "pairs must share one",
+                   ni, nj, i, j);
+      }
+      if (c.capillary != CapillaryLaw::NONE) {
+        if (capillary_law == CapillaryLaw::NONE) {
+          capillary_law = c.capillary;
+          ci = i;
+          cj = j;
+        } else if (c.capillary != capillary_law) {
+          error->all(FLERR,
+                     "Pair wetgran: types {} {} and {} {} use different capillary laws; wet type "
+                     "pairs must share one",
+                     ci, cj, i, j);
+        }
+        if (c.scaled_volume && c.scaled_rmin == 0.0) scaled_default = true;
+      }
+      friction_on = friction_on || c.friction;
+      rpr_on = rpr_on || c.rpr();
+    }
+  }
+  if (normal_law == NormalLaw::UNSET) error->all(FLERR, "Pair wetgran: no pair_coeff given");
+
+  const bool wet = capillary_law != CapillaryLaw::NONE;
+  layout.build(wet, friction_on, normal_law == NormalLaw::HERTZ, rpr_on);
+  if (!restart_layout.empty() && restart_layout != layout.signature())
+    error->all(FLERR,
+               "Pair wetgran: the restart file holds pair history '{}' but the current "
+               "coefficients need '{}'",
+               restart_layout, layout.signature());
+
+  update_radius_range();
+  if (scaled_default && smallest_radius <= 0.0)
+    error->all(FLERR,
+               "Pair wetgran: 'capillary ... scaled' takes R_min from the grains, but there "
+               "are none; give 'scaled <R_min>'");
+
+  // Bridges act beyond contact: they need every pair within the type cutoff, i.e. a list
+  // without REQ_SIZE (LAMMPS-INTERNALS 1). Dry contacts use the cheaper size list.
+
+  beyond_contact = wet ? 1 : 0;
+  const bool history = layout.total() > 0;
+  int flags = wet ? 0 : NeighConst::REQ_SIZE;
+  if (history) flags |= NeighConst::REQ_HISTORY;
+  neighbor->add_request(this, flags);
+
+  // the history fix replaces the placeholder, keeping its place in the fix list; a
+  // layout change between runs (mechanisms switched on or off) starts a new history
+
+  if (history) {
+    const auto cmd = fmt::format("{} all NEIGH_HISTORY {}", HISTORY_FIX_ID, layout.total());
+    if (!fix_history) {
+      fix_history =
+          dynamic_cast<FixNeighHistory *>(modify->replace_fix(HISTORY_DUMMY_ID, cmd, 1));
+    } else if (fix_history->get_dnum() != layout.total()) {
+      fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(HISTORY_FIX_ID, cmd, 1));
+    }
+    if (!fix_history) error->all(FLERR, "Pair wetgran: could not create fix {}", HISTORY_FIX_ID);
+    fix_history->pair = this;
+  } else if (fix_history) {
+    modify->replace_fix(HISTORY_FIX_ID, HISTORY_DUMMY_ID + " all DUMMY", 1);
+    fix_history = nullptr;
+  }
+
+  switch (normal_law) {
+    case NormalLaw::HERTZ:
+      switch (capillary_law) {
+        case CapillaryLaw::NONE:
+          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::NONE, true>(rpr_on)
+                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::NONE, false>(rpr_on);
+          break;
+        case CapillaryLaw::MAUGIS:
+          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::MAUGIS, true>(rpr_on)
+                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::MAUGIS, false>(rpr_on);
+          break;
+        case CapillaryLaw::SOULIE:
+          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::SOULIE, true>(rpr_on)
+                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::SOULIE, false>(rpr_on);
+          break;
+      }
+      break;
+    default:
+      switch (capillary_law) {
+        case CapillaryLaw::NONE:
+          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::NONE, true>(rpr_on)
+                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::NONE, false>(rpr_on);
+          break;
+        case CapillaryLaw::MAUGIS:
+          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::MAUGIS, true>(rpr_on)
+                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::MAUGIS, false>(rpr_on);
+          break;
+        case CapillaryLaw::SOULIE:
+          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::SOULIE, true>(rpr_on)
+                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::SOULIE, false>(rpr_on);
+          break;
+      }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   radius range of each type, including grains fix pour/deposit will insert
+------------------------------------------------------------------------- */
+
+void PairWetgran::update_radius_range()
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> lo(ntypes + 1, NO_RADIUS), hi(ntypes + 1, 0.0);
+  for (const auto &ifix : modify->get_fix_by_style("^(pour|deposit)")) {
+    for (int t = 1; t <= ntypes; t++) {
+      int itype = t;
+      auto *rad = static_cast<double *>(ifix->extract("radius", itype));
+      if (rad && *rad > 0.0) hi[t] = std::max(hi[t], *rad);
+    }
+  }
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    lo[type[i]] = std::min(lo[type[i]], radius[i]);
+    hi[type[i]] = std::max(hi[type[i]], radius[i]);
+  }
+  MPI_Allreduce(lo.data(), minrad.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(hi.data(), maxrad.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  smallest_radius = NO_RADIUS;
+  for (int t = 1; t <= ntypes; t++) {
+    if (minrad[t] == NO_RADIUS) minrad[t] = maxrad[t];
+    if (maxrad[t] > 0.0) smallest_radius = std::min(smallest_radius, minrad[t]);
+  }
+  if (smallest_radius == NO_RADIUS) smallest_radius = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   largest R_i + R_j + D_r over the radius ranges of types i and j; checks
+   that bridges can form (D_c <= D_r) for every pair of radii
+------------------------------------------------------------------------- */
+
+double PairWetgran::bridge_range(int i, int j) const
+{
+  const Bridge &b = params[i * (atom->ntypes + 1) + j].bridge;
+  double range = 0.0;
+  for (int a = 0; a < RADIUS_SAMPLES; a++) {
+    const double ri = minrad[i] + (maxrad[i] - minrad[i]) * a / (RADIUS_SAMPLES - 1);
+    for (int c = 0; c < RADIUS_SAMPLES; c++) {
+      const double rj = minrad[j] + (maxrad[j] - minrad[j]) * c / (RADIUS_SAMPLES - 1);
+      if (ri <= 0.0 || rj <= 0.0) continue;
+      const double dr = rupture_distance(b, ri, rj, meniscus_volume(b, ri, rj));
+      if (b.creation > dr)
+        error->all(FLERR,
+                   "Pair wetgran: types {} {}: creation distance {} exceeds the rupture "
+                   "distance {} of grains of radii {} and {}",
+                   i, j, b.creation, dr, ri, rj);
+      range = std::max(range, ri + rj + dr);
+    }
+  }
+  return range;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairWetgran::init_one(int i, int j)
+{
+  if (!setflag[i][j] && !setflag[j][i])
+    error->all(FLERR,
+               "Pair wetgran: no pair_coeff for types {} {}; pair wetgran does not mix unlike "
+               "types, give each type pair (wildcards allowed)",
+               i, j);
+  const int nt = atom->ntypes + 1;
+  const Coeff &c = coeffs[i * nt + j];
+  PairParams p;
+
+  if (c.normal == NormalLaw::HERTZ) {
+    // E is given in pressure units; force/area = pressure / nktv2p in every unit system
+    const double etilde = c.youngs_modulus / force->nktv2p / (1.0 - c.poisson_ratio * c.poisson_ratio);
+    p.hertz = etilde / 3.0;
+    // MODEL 2.4: K_T = (2 - 2 nu)/(2 - nu) K_N unless ktratio is given
+    p.kt_ratio = c.kt_mode == TangentialStiffness::RATIO
+        ? c.kt
+        : (2.0 - 2.0 * c.poisson_ratio) / (2.0 - c.poisson_ratio);
+  } else {
+    p.kn = c.kn;
+    p.kt = c.kt_mode == TangentialStiffness::CONSTANT ? c.kt
+        : c.kt_mode == TangentialStiffness::RATIO     ? c.kt * c.kn
+                                                      : c.kn;
+  }
+  p.damping = damping_ratio[i][j];
+  p.mu = c.friction ? friction_coeff[i][j] : 0.0;
+  if (c.rolling) {
+    p.mu_roll = c.mu_roll;
+    p.k_roll = c.k_roll;
+  }
+  if (c.pivoting) {
+    p.mu_pivot = c.mu_pivot;
+    p.k_pivot = c.k_pivot;
+  }
+  Bridge &b = p.bridge;
+  b.wet = c.capillary != CapillaryLaw::NONE;
+  if (b.wet) {
+    b.gamma = surface_tension[i][j];
+    b.theta = c.contact_angle;
+    b.cos_theta = std::cos(c.contact_angle);
+    b.volume = c.volume;
+    b.scaled = c.scaled_volume;
+    const double rmin = c.scaled_rmin > 0.0 ? c.scaled_rmin : smallest_radius;
+    b.rmin_sq = rmin * rmin;
+    b.rupture = c.rupture;
+    b.rupture_value = c.rupture_distance;
+    b.creation = c.creation_distance;
+  }
+  params[i * nt + j] = params[j * nt + i] = p;
+
+  double range = maxrad[i] + maxrad[j];
+  if (b.wet) range = std::max(range, bridge_range(i, j));
+  if (cutoff_user > 0.0) {
+    if (cutoff_user < range)
+      error->all(FLERR,
+                 "Pair style wetgran: cutoff {} is shorter than the interaction range {} of types "
+                 "{} {} (largest radii plus rupture distance)",
+                 cutoff_user, range, i, j);
+    range = cutoff_user;
+  }
+  cut[i][j] = cut[j][i] = range;
+  return range;
+}
+
+/* ----------------------------------------------------------------------
+   The interaction law of one pair (MODEL 2): geometry once, then each
+   mechanism. History is read from hist and, when advance is true, advanced in place (never during setup, so that a run continues
+   exactly after a restart).
+------------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool advance,
+                           PairForces &out) const
+{
+  constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
+  const double *xi = atom->x[i], *xj = atom->x[j];
+  const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
+  const double ri = atom->radius[i], rj = atom->radius[j];
+  const double r = std::sqrt(dot3(del, del));
+  const double n[3] = {del[0] / r, del[1] / r, del[2] / r};
+  const double gap = r - (ri + rj);
+  const bool contact = gap < 0.0;
+
+  // bridge life cycle (MODEL 2.3): forms at h <= D_c, ruptures once h > D_r
+
+  bool bridged = false;
+  double volume = 0.0;
+  if constexpr (WET) {
+    bridged = hist[layout.bridge] != 0.0;
+    if (!p.bridge.wet) bridged = false;
+    else if (!bridged && gap <= p.bridge.creation) bridged = true;
+    if (bridged) {
+      volume = meniscus_volume(p.bridge, ri, rj);
+      if (gap > rupture_distance(p.bridge, ri, rj, volume)) bridged = false;
+    }
+    if (advance) hist[layout.bridge] = bridged ? 1.0 : 0.0;
+  }
+  out.bridged = bridged;
+  out.interacting = contact || bridged;
+  if (!out.interacting) return;
+
+  const double dij = 4.0 * ri * rj / (ri + rj);    // d_ij = 2 d_i d_j / (d_i + d_j)
+  const double *vi = atom->v[i], *vj = atom->v[j];
+  const double *wi = atom->omega[i], *wj = atom->omega[j];
+  const double dt = advance ? update->dt : 0.0;
+  const double spin = dt * 0.5 * (dot3(wi, n) + dot3(wj, n));
+
+  // normal elasticity and damping (MODEL 2.1, 2.2)
+
+  double overlap = 0.0, kn = 0.0;
+  if (contact) {
+    overlap = -gap;
+    const Elastic e =
+        NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap) : linear_normal(p.kn, overlap);
+    const double mi = atom->rmass[i], mj = atom->rmass[j];
+    const double meff = mi * mj / (mi + mj);
+    const double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
+    out.fne = e.force;
+    kn = e.stiffness;
+    out.fn = e.force + normal_damping(p.damping, meff, kn, dot3(vrel, n));
+  }
+
+  // capillary bridge (MODEL 2.3)
+
+  if constexpr (WET) {
+    if (bridged) {
+      out.fcap = capillary_force(CAPILLARY, p.bridge, ri, rj, dij, volume, gap);
+      out.fn += out.fcap;
+    }
+  }
+
+  // tangential spring with Coulomb limit on the elastic normal force (MODEL 2.4)
+
+  if constexpr (FRICTION) {
+    double *ft = out.ft;
+    double *stored = hist + layout.tangential;
+    if (contact) {
+      for (int k = 0; k < 3; k++) ft[k] = stored[k];
+      follow_pair_rotation(ft, n, spin);
+      double kt = p.kt;
+      if constexpr (NORMAL == NormalLaw::HERTZ) {
+        kt = p.kt_ratio * kn;
+        // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
+        const double previous = hist[layout.overlap_prev];
+        if (advance && overlap < previous) {
+          const double scale = std::sqrt(overlap / previous);
+          for (int k = 0; k < 3; k++) ft[k] *= scale;
+        }
+        if (advance) hist[layout.overlap_prev] = overlap;
+      }
+      // velocity of i's contact point relative to j's: v_i - v_j + (R_i w_i + R_j w_j) x n
+      const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1],
+                           ri * wi[2] + rj * wj[2]};
+      double slip[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
+                        vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
+                        vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
+      const double sn = dot3(slip, n);
+      for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
+      tangential_spring(ft, kt, slip, dt, p.mu * out.fne);
+      if (advance)
+        for (int k = 0; k < 3; k++) stored[k] = ft[k];
+    } else if (advance) {
+      for (int k = 0; k < 3; k++) stored[k] = 0.0;
+      if constexpr (NORMAL == NormalLaw::HERTZ) hist[layout.overlap_prev] = 0.0;
+    }
+  }
+
+  // rolling and pivoting springs, limits on the elastic normal force (MODEL 2.5)
+
+  if constexpr (RPR) {
+    double *stored_roll = hist + layout.rolling;
+    double &stored_pivot = hist[layout.pivoting];
+    if (contact) {
+      double roll[3] = {stored_roll[0], stored_roll[1], stored_roll[2]};
+      follow_pair_rotation(roll, n, spin);
+      double rate[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
+      const double pivot_rate = dot3(rate, n);
+      for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
+      out.roll = moment_spring(roll, p.k_roll, rate, dt, p.mu_roll * out.fne);
+      double pivot = stored_pivot + p.k_pivot * pivot_rate * dt;
+      const double pivot_limit = p.mu_pivot * out.fne;
+      pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
+      out.pivot = std::fabs(pivot);
+      for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
+      if (advance) {
+        for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
+        stored_pivot = pivot;
+      }
+    } else if (advance) {
+      for (int k = 0; k < 3; k++) stored_roll[k] = 0.0;
+      stored_pivot = 0.0;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
+{
+  constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
+  constexpr bool HISTORY = WET || FRICTION || RPR;
+  const bool update_history = update->setupflag == 0;
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nt = atom->ntypes + 1;
+  const int nhist = layout.total();
+
+  int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
+  double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = HISTORY ? firsttouch[i] : nullptr;
+    double *allhistory = HISTORY ? firsthistory[i] : nullptr;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = x[j][0] - xi, dely = x[j][1] - yi, delz = x[j][2] - zi;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const PairParams &p = params[itype * nt + type[j]];
+      double *hist = HISTORY ? allhistory + nhist * jj : nullptr;
+
+      double reach = radi + radius[j];
+      bool bridged = false;
+      if constexpr (WET) {
+        bridged = hist[layout.bridge] != 0.0;
+        reach += p.bridge.creation;
+      }
+      PairForces out;
+      if (bridged || rsq < reach * reach)
+        interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, p, hist, update_history, out);
+
+      if (!out.interacting) {
+        if constexpr (HISTORY) {
+          if (touch[jj] && update_history) {
+            touch[jj] = 0;
+            for (int m = 0; m < nhist; m++) hist[m] = 0.0;
+          }
+        }
+        continue;
+      }
+      if constexpr (HISTORY) touch[jj] = 1;
+
+      // force on j: F = F_N n + F_T; moment on j: R_j F_T x n + Gamma; opposite on i
+      const double rinv = 1.0 / std::sqrt(rsq);
+      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      double fj[3], lever[3] = {0.0, 0.0, 0.0};
+      for (int k = 0; k < 3; k++) fj[k] = out.fn * n[k] + out.ft[k];
+      if constexpr (FRICTION) {
+        lever[0] = out.ft[1] * n[2] - out.ft[2] * n[1];
+        lever[1] = out.ft[2] * n[0] - out.ft[0] * n[2];
+        lever[2] = out.ft[0] * n[1] - out.ft[1] * n[0];
+      }
+      const double radj = radius[j];
+      for (int k = 0; k < 3; k++) {
+        f[i][k] -= fj[k];
+        torque[i][k] += radi * lever[k] - out.moment[k];
+      }
+      if (newton_pair || j < nlocal) {
+        for (int k = 0; k < 3; k++) {
+          f[j][k] += fj[k];
+          torque[j][k] += radj * lever[k] + out.moment[k];
+        }
+      }
+      // ev_tally_xyz() takes the force on i and x_i - x_j
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, -fj[0], -fj[1], -fj[2], -delx, -dely,
+                     -delz);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
+                              PairForces &out) const
+{
+  interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, p, hist, false, out);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  (this->*compute_kernel)(eflag, vflag);
+}
+
+/* ----------------------------------------------------------------------
+   one pair for compute pair/local: svector = F_N, F_Ne, F_cap, |F_T|, gap,
+   bridge flag, |Gamma_R|, |Gamma_P|; the history is read, never advanced
+------------------------------------------------------------------------- */
+
+double PairWetgran::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                           double /*factor_lj*/, double &fforce)
+{
+  std::vector<double> hist(std::max(1, layout.total()), 0.0);
+  if (fix_history && layout.total() > 0) {
+    // the pair is stored once, under i or under j when both are owned here
+    bool found = false;
+    for (int pass = 0; pass < 2 && !found; pass++) {
+      const int a = pass == 0 ? i : j, b = pass == 0 ? j : i;
+      if (a >= atom->nlocal) continue;
+      const int jnum = list->numneigh[a];
+      const int *jlist = list->firstneigh[a];
+      const double *allhistory = fix_history->firstvalue[a];
+      for (int jj = 0; jj < jnum && !found; jj++) {
+        neighprev = (neighprev + 1) % jnum;
+        if ((jlist[neighprev] & NEIGHMASK) != b) continue;
+        const double *src = allhistory + layout.total() * neighprev;
+        for (int m = 0; m < layout.total(); m++)
+          hist[m] = pass == 0 ? src[m] : layout.swapped(m, src[m]);
+        found = true;
+      }
+    }
+  }
+  PairForces out;
+  const PairParams &p = params[itype * (atom->ntypes + 1) + jtype];
+  (this->*single_kernel)(i, j, p, hist.data(), out);
+
+  const double r = std::sqrt(rsq);
+  svector[0] = out.fn;
+  svector[1] = out.fne;
+  svector[2] = out.fcap;
+  svector[3] = std::sqrt(dot3(out.ft, out.ft));
+  svector[4] = r - atom->radius[i] - atom->radius[j];
+  svector[5] = out.bridged ? 1.0 : 0.0;
+  svector[6] = out.roll;
+  svector[7] = out.pivot;
+  // force on i is (x_i - x_j) fforce for the normal part
+  fforce = out.fn / r;
+  return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   history seen from j = parity of each slot x history seen from i
+------------------------------------------------------------------------- */
+
+void PairWetgran::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
+{
+  for (int m = 0; m < layout.total(); m++) target[m] = layout.swapped(m, source[m]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairWetgran::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "gamma") == 0) return (void *) surface_tension;
+  if (strcmp(str, "damping") == 0) return (void *) damping_ratio;
+  if (strcmp(str, "mu") == 0) return (void *) friction_coeff;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  const int nt = atom->ntypes + 1;
+  double buf[COEFF_PACKED_SIZE];
+  for (int i = 1; i < nt; i++) {
+    for (int j = i; j < nt; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (!setflag[i][j]) continue;
+      Coeff c = coeffs[i * nt + j];
+      c.surface_tension = surface_tension[i][j];
+      c.damping = damping_ratio[i][j];
+      c.mu = friction_coeff[i][j];
+      pack(c, buf);
+      fwrite(buf, sizeof(double), COEFF_PACKED_SIZE, fp);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  const int nt = atom->ntypes + 1;
+  double buf[COEFF_PACKED_SIZE];
+  for (int i = 1; i < nt; i++) {
+    for (int j = i; j < nt; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      if (me == 0) utils::sfread(FLERR, buf, sizeof(double), COEFF_PACKED_SIZE, fp, nullptr, error);
+      MPI_Bcast(buf, COEFF_PACKED_SIZE, MPI_DOUBLE, 0, world);
+      const Coeff c = unpack(buf);
+      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
+      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
+      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
+      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::write_restart_settings(FILE *fp)
+{
+  fwrite(&cutoff_user, sizeof(double), 1, fp);
+  const std::string signature = layout.signature();
+  const int n = signature.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(signature.data(), sizeof(char), n, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetgran::read_restart_settings(FILE *fp)
+{
+  int n = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &cutoff_user, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&cutoff_user, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  restart_layout.assign(n, ' ');
+  if (comm->me == 0 && n > 0)
+    utils::sfread(FLERR, &restart_layout[0], sizeof(char), n, fp, nullptr, error);
+  if (n > 0) MPI_Bcast(&restart_layout[0], n, MPI_CHAR, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairWetgran::memory_usage()
+{
+  const double nt = atom->ntypes + 1;
+  return Pair::memory_usage() + nt * nt * (sizeof(Coeff) + sizeof(PairParams) + 4 * sizeof(double));
+}

@@ -1,0 +1,126 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   pair_style wetgran: contact elasticity (Hertz or linear), normal damping,
+   Coulomb friction, rolling/pivoting resistance and hysteretic capillary
+   bridges (MODEL.md section 2). See doc/pair_wetgran.rst.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(wetgran,PairWetgran);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_WETGRAN_H
+#define LMP_PAIR_WETGRAN_H
+
+#include "pair.h"
+#include "wetgran_capillary.h"
+#include "wetgran_coeff.h"
+#include "wetgran_history.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+namespace Wetgran {
+  // Per type pair constants the kernel reads, derived in init_one() from the Coeff of
+  // pair_coeff and the adaptable arrays (surface tension, damping, friction).
+  struct PairParams {
+    double hertz = 0.0;       // E~/3 with E~ = E/(1 - nu^2): F_Ne = hertz sqrt(d_ij) |h|^(3/2)
+    double kn = 0.0;          // K_N of the linear law
+    double damping = 0.0;     // zeta
+    double mu = 0.0;          // Coulomb coefficient (0 without friction)
+    double kt_ratio = 0.0;    // K_T/K_N (Hertz, or linear with ktratio)
+    double kt = 0.0;          // K_T of the linear law
+    double mu_roll = 0.0, k_roll = 0.0;
+    double mu_pivot = 0.0, k_pivot = 0.0;
+    Bridge bridge;
+  };
+
+  // What one pair exerts, as computed by the kernel and reported by single().
+  struct PairForces {
+    double fn = 0.0;      // total normal force F_N (positive = repulsive)
+    double fne = 0.0;     // elastic normal force F_Ne
+    double fcap = 0.0;    // capillary force F_cap (<= 0)
+    double ft[3] = {0.0, 0.0, 0.0};        // tangential force on j
+    double moment[3] = {0.0, 0.0, 0.0};    // rolling + pivoting moment on j
+    double roll = 0.0;     // |Gamma_R|
+    double pivot = 0.0;    // |Gamma_P|
+    bool bridged = false;
+    bool interacting = false;    // in contact or bridged
+  };
+}    // namespace Wetgran
+
+class PairWetgran : public Pair {
+ public:
+  PairWetgran(class LAMMPS *);
+  ~PairWetgran() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  void transfer_history(double *, double *, int, int) override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double memory_usage() override;
+
+  static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
+
+ protected:
+  void allocate();
+  void update_radius_range();
+  double bridge_range(int, int) const;
+
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  void eval(int, int);
+
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  void interact(int, int, const Wetgran::PairParams &, double *, bool, Wetgran::PairForces &) const;
+
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  void single_pair(int, int, const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;
+
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION>
+  void bind_kernels(bool rpr);
+
+  using ComputeKernel = void (PairWetgran::*)(int, int);
+  using SingleKernel = void (PairWetgran::*)(int, int, const Wetgran::PairParams &, double *,
+                                             Wetgran::PairForces &) const;
+  ComputeKernel compute_kernel;
+  SingleKernel single_kernel;
+
+  double cutoff_user;    // pair_style cutoff, 0 = derived from radii and D_r
+
+  std::vector<Wetgran::Coeff> coeffs;        // [i*(ntypes+1)+j], as given by pair_coeff
+  std::vector<Wetgran::PairParams> params;   // [i*(ntypes+1)+j], derived in init_one
+  double **surface_tension;                  // Gamma per type pair (fix adapt: "gamma")
+  double **damping_ratio;                    // zeta per type pair (fix adapt: "damping")
+  double **friction_coeff;                   // mu per type pair (fix adapt: "mu")
+  double **cut;
+
+  Wetgran::NormalLaw normal_law;
+  Wetgran::CapillaryLaw capillary_law;
+  bool friction_on, rpr_on;
+  Wetgran::HistoryLayout layout;
+  std::string restart_layout;    // history layout stored in the restart file, if any
+
+  std::vector<double> minrad, maxrad;    // radius range of each type
+  double smallest_radius;                // over all grains (scaled meniscus volume)
+
+  class FixNeighHistory *fix_history;
+  int neighprev;    // single(): where the last partner was found
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

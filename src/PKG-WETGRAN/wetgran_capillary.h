@@ -1,0 +1,96 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   Capillary bridge laws of MODEL.md section 2.3: meniscus volume, rupture
+   distance and the attractive force of a pendular bridge (Maugis, Soulie).
+   Forces are signed like F_N: positive = repulsive, so F_cap <= 0.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_WETGRAN_CAPILLARY_H
+#define LMP_WETGRAN_CAPILLARY_H
+
+#include "wetgran_coeff.h"
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace Wetgran {
+
+  static constexpr double PI = 3.14159265358979323846;    // pi
+
+  // Per type pair bridge constants, derived once in PairWetgran::init_one().
+  struct Bridge {
+    bool wet = false;
+    double gamma = 0.0;          // Gamma
+    double cos_theta = 1.0;      // cos(theta)
+    double theta = 0.0;          // theta (radians)
+    double volume = 0.0;         // V_m, or V_0 when scaled
+    bool scaled = false;         // V_m proportional to the pair surface
+    double rmin_sq = 0.0;        // R_min^2 of the scaling
+    RuptureRule rupture = RuptureRule::WILLETT;
+    double rupture_value = 0.0;  // D_r when rupture = VALUE
+    double creation = 0.0;       // D_c
+  };
+
+  // MODEL 2.3: V_m(ij) = V_0 (R_i^2 + R_j^2) / (2 R_min^2), or constant V_m
+  inline double meniscus_volume(const Bridge &b, double ri, double rj)
+  {
+    return b.scaled ? b.volume * (ri * ri + rj * rj) / (2.0 * b.rmin_sq) : b.volume;
+  }
+
+  // MODEL 2.3: rupture distance D_r for radii ri, rj and meniscus volume v
+  inline double rupture_distance(const Bridge &b, double ri, double rj, double v)
+  {
+    switch (b.rupture) {
+      case RuptureRule::WILLETT:    // D_r = V_m^(1/3)
+        return std::cbrt(v);
+      case RuptureRule::LIAN:    // D_r = (1 + theta/2) V_m^(1/3)
+        return (1.0 + 0.5 * b.theta) * std::cbrt(v);
+      case RuptureRule::HERMINGHAUS: {
+        // D_r = R (1 + theta/2) [(V_m/R^3)^(1/3) + 0.1 (V_m/R^3)^(2/3)], R = mean radius
+        const double r = 0.5 * (ri + rj);
+        const double s = std::cbrt(v / (r * r * r));
+        return r * (1.0 + 0.5 * b.theta) * (s + 0.1 * s * s);
+      }
+      case RuptureRule::VALUE:
+      default:
+        return b.rupture_value;
+    }
+  }
+
+  // MODEL 2.3 Maugis: F_cap = -F_0 for h <= 0,
+  //   F_cap = -F_0 [1 - 1/sqrt(1 + 4 V_m / (pi d_ij h^2))] for h > 0,
+  //   F_0 = pi d_ij Gamma cos(theta)
+  inline double maugis_force(const Bridge &b, double dij, double v, double h)
+  {
+    const double f0 = PI * dij * b.gamma * b.cos_theta;
+    if (h <= 0.0) return -f0;
+    return -f0 * (1.0 - 1.0 / std::sqrt(1.0 + 4.0 * v / (PI * dij * h * h)));
+  }
+
+  // MODEL 2.3 Soulie: with R_1 <= R_2, V* = V_m / R_2^3,
+  //   F_cap = -pi Gamma sqrt(R_1 R_2) [c + exp(a h/R_2 + b)] for h > 0, h = 0 value below,
+  //   a = -1.1 V*^-0.53, b = (-0.148 ln V* - 0.96) theta^2 - 0.0082 ln V* + 0.48,
+  //   c = 0.0018 ln V* + 0.078
+  inline double soulie_force(const Bridge &b, double ri, double rj, double v, double h)
+  {
+    const double r2 = ri > rj ? ri : rj;
+    const double vstar = v / (r2 * r2 * r2);
+    const double lnv = std::log(vstar);
+    const double a = -1.1 * std::pow(vstar, -0.53);
+    const double bb = (-0.148 * lnv - 0.96) * b.theta * b.theta - 0.0082 * lnv + 0.48;
+    const double c = 0.0018 * lnv + 0.078;
+    const double hp = h > 0.0 ? h : 0.0;
+    return -PI * b.gamma * std::sqrt(ri * rj) * (c + std::exp(a * hp / r2 + bb));
+  }
+
+  inline double capillary_force(CapillaryLaw law, const Bridge &b, double ri, double rj,
+                                double dij, double v, double h)
+  {
+    return law == CapillaryLaw::SOULIE ? soulie_force(b, ri, rj, v, h)
+                                       : maugis_force(b, dij, v, h);
+  }
+
+}    // namespace Wetgran
+}    // namespace LAMMPS_NS
+
+#endif

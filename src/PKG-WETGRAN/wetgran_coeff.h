@@ -1,0 +1,82 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   Interaction parameters of one type pair, and their keyword/value parser.
+   The grammar (doc/pair_wetgran.rst):
+     normal hertz E <E> nu <nu> | normal linear kn <K_N>
+     damping <zeta>
+     friction <mu> [kt <K_T> | ktratio <K_T/K_N>]
+     rolling <mu_R> k <K_R>
+     pivoting <mu_P> k <K_P>
+     capillary maugis|soulie gamma <Gamma> theta <deg> volume <V_m> [scaled [<R_min>]]
+               [rupture willett|lian|herminghaus|<D_r>] [creation <D_c>]
+     capillary none
+------------------------------------------------------------------------- */
+
+#ifndef LMP_WETGRAN_COEFF_H
+#define LMP_WETGRAN_COEFF_H
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class Error;
+
+namespace Wetgran {
+
+  enum class NormalLaw { UNSET = 0, HERTZ = 1, LINEAR = 2 };
+  enum class CapillaryLaw { NONE = 0, MAUGIS = 1, SOULIE = 2 };
+  enum class RuptureRule { WILLETT = 0, LIAN = 1, HERMINGHAUS = 2, VALUE = 3 };
+  enum class TangentialStiffness { DEFAULT_RATIO = 0, RATIO = 1, CONSTANT = 2 };
+
+  // Everything pair_coeff sets for one type pair, in the units of the input script.
+  // Defaults are those of doc/pair_wetgran.rst (section Default).
+  struct Coeff {
+    NormalLaw normal = NormalLaw::UNSET;
+    double youngs_modulus = 0.0;    // E (pressure units)
+    double poisson_ratio = 0.0;     // nu
+    double kn = 0.0;                // K_N of the linear law (force/distance)
+
+    double damping = 0.98;    // zeta, fraction of critical damping (MODEL 2.2)
+
+    bool friction = false;
+    double mu = 0.0;    // Coulomb coefficient (MODEL 2.4)
+    TangentialStiffness kt_mode = TangentialStiffness::DEFAULT_RATIO;
+    double kt = 0.0;    // K_T (CONSTANT) or K_T/K_N (RATIO)
+
+    bool rolling = false;
+    double mu_roll = 0.0;    // mu_R, a length
+    double k_roll = 0.0;     // K_R (torque per radian)
+    bool pivoting = false;
+    double mu_pivot = 0.0;    // mu_P, a length
+    double k_pivot = 0.0;     // K_P (torque per radian)
+
+    CapillaryLaw capillary = CapillaryLaw::NONE;
+    double surface_tension = 0.0;    // Gamma (force/distance)
+    double contact_angle = 0.0;      // theta (radians; given in degrees)
+    double volume = 0.0;             // V_m, or V_0 of a pair of smallest grains when scaled
+    bool scaled_volume = false;
+    double scaled_rmin = 0.0;    // R_min of the scaling; 0 = smallest radius present
+    RuptureRule rupture = RuptureRule::WILLETT;
+    double rupture_distance = 0.0;    // D_r when rupture = VALUE
+    double creation_distance = 0.0;   // D_c
+
+    bool rpr() const { return rolling || pivoting; }
+  };
+
+  // number of doubles Coeff::pack() writes (restart files)
+  static constexpr int COEFF_PACKED_SIZE = 24;
+  void pack(const Coeff &c, double *buf);
+  Coeff unpack(const double *buf);
+
+  // Parse groups from words[first..] into c. Groups already named in `seen` are errors
+  // (duplicates); each parsed group name is added to it. `where` names the source in messages.
+  void parse_groups(const std::vector<std::string> &words, size_t first, Coeff &c,
+                    std::vector<std::string> &seen, const std::string &where, Error *error);
+
+  // Groups a material file may define, in the same grammar as pair_coeff.
+  bool is_group_keyword(const std::string &word);
+
+}    // namespace Wetgran
+}    // namespace LAMMPS_NS
+
+#endif

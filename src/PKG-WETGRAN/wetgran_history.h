@@ -1,0 +1,85 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   Per-pair history layout. Each mechanism declares its slots (name, size,
+   sign under an i<->j swap); this one layout serves the pair kernel, the
+   history transfer of fix NEIGH_HISTORY and the restart check.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_WETGRAN_HISTORY_H
+#define LMP_WETGRAN_HISTORY_H
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+namespace Wetgran {
+
+  struct HistorySlot {
+    std::string name;
+    int offset;
+    int size;
+    int parity;    // +1: same value seen from j, -1: value changes sign under i<->j
+  };
+
+  class HistoryLayout {
+   public:
+    static constexpr int ABSENT = -1;    // offset of a slot the enabled mechanisms do not use
+
+    // offsets of each mechanism's slots, ABSENT when that mechanism is off
+    int bridge = ABSENT;          // bridge flag, 0 or 1 (integer valued)
+    int tangential = ABSENT;      // elastic tangential force on j, 3 values
+    int overlap_prev = ABSENT;    // overlap of the previous step (Hertz K_T rescaling)
+    int rolling = ABSENT;         // rolling moment on j, 3 values
+    int pivoting = ABSENT;        // pivoting moment on j along n, 1 value
+
+    // wet: capillary bridges; friction: tangential spring; hertz: K_T depends on overlap;
+    // rpr: rolling and pivoting springs
+    void build(bool wet, bool friction, bool hertz, bool rpr)
+    {
+      slots.clear();
+      size = 0;
+      // The bridge flag and the scalars (overlap, pivoting moment along n) are unchanged
+      // when i and j swap. The tangential force and the rolling moment are exerted on j;
+      // seen from j they are the opposite vectors, exerted on i.
+      bridge = wet ? add("bridge", 1, +1) : ABSENT;
+      tangential = friction ? add("tangential_force", 3, -1) : ABSENT;
+      overlap_prev = (friction && hertz) ? add("previous_overlap", 1, +1) : ABSENT;
+      rolling = rpr ? add("rolling_moment", 3, -1) : ABSENT;
+      pivoting = rpr ? add("pivoting_moment", 1, +1) : ABSENT;
+      parity.assign(size, 1.0);
+      for (const auto &s : slots)
+        for (int k = 0; k < s.size; k++) parity[s.offset + k] = s.parity;
+    }
+
+    int total() const { return size; }
+    const std::vector<HistorySlot> &list() const { return slots; }
+
+    // value m of the history seen from j, given the value seen from i
+    double swapped(int m, double value) const { return parity[m] * value; }
+
+    // a text that identifies the layout, stored in restart files
+    std::string signature() const
+    {
+      std::string s;
+      for (const auto &slot : slots)
+        s += slot.name + ":" + std::to_string(slot.size) + (slot.parity > 0 ? "+ " : "- ");
+      return s.empty() ? "none" : s;
+    }
+
+   private:
+    int add(const std::string &name, int n, int sign)
+    {
+      slots.push_back({name, size, n, sign});
+      size += n;
+      return size - n;
+    }
+
+    std::vector<HistorySlot> slots;
+    std::vector<double> parity;
+    int size = 0;
+  };
+
+}    // namespace Wetgran
+}    // namespace LAMMPS_NS
+
+#endif

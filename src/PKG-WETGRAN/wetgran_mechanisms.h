@@ -1,0 +1,101 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   The mechanisms of the interaction law (MODEL.md section 2), each a small
+   named piece the pair kernel adds once the pair geometry is known.
+   Convention: n points from i to j; forces and moments are those exerted by
+   i on j; F_N > 0 is repulsive.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_WETGRAN_MECHANISMS_H
+#define LMP_WETGRAN_MECHANISMS_H
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace Wetgran {
+
+  struct Elastic {
+    double force;        // F_Ne
+    double stiffness;    // K_N = dF_Ne/d|h|
+  };
+
+  // MODEL 2.1 Hertz: F_Ne = (E~/3) sqrt(d_ij) |h|^(3/2), K_N = (E~/2) sqrt(d_ij) |h|^(1/2);
+  // coeff = E~/3
+  inline Elastic hertz_normal(double coeff, double dij, double overlap)
+  {
+    const double s = std::sqrt(dij * overlap);
+    return {coeff * s * overlap, 1.5 * coeff * s};
+  }
+
+  // MODEL 2.1 linear: F_Ne = K_N |h|
+  inline Elastic linear_normal(double kn, double overlap) { return {kn * overlap, kn}; }
+
+  // MODEL 2.2: F_Nv = -gamma_n dh/dt, gamma_n = 2 zeta sqrt(mu_ij K_N)
+  inline double normal_damping(double zeta, double meff, double kn, double gap_rate)
+  {
+    return -2.0 * zeta * std::sqrt(meff * kn) * gap_rate;
+  }
+
+  inline double dot3(const double *a, const double *b)
+  {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+
+  // Objectivity (MODEL 2.4, 2.5): carry a stored tangential vector with the rigid motion of
+  // the pair. The tilt of n is followed by projecting onto the current tangent plane at
+  // constant length; the spin about n turns it by `spin_angle` = dt n.(omega_i + omega_j)/2.
+  inline void follow_pair_rotation(double *v, const double *n, double spin_angle)
+  {
+    const double old_sq = dot3(v, v);
+    if (old_sq == 0.0) return;
+    const double vn = dot3(v, n);
+    for (int k = 0; k < 3; k++) v[k] -= vn * n[k];
+    const double new_sq = dot3(v, v);
+    if (new_sq > 0.0) {
+      const double scale = std::sqrt(old_sq / new_sq);
+      for (int k = 0; k < 3; k++) v[k] *= scale;
+    }
+    if (spin_angle != 0.0) {
+      // Rodrigues rotation about n of a vector normal to n: v cos a + (n x v) sin a
+      const double c = std::cos(spin_angle), s = std::sin(spin_angle);
+      const double nxv[3] = {n[1] * v[2] - n[2] * v[1], n[2] * v[0] - n[0] * v[2],
+                             n[0] * v[1] - n[1] * v[0]};
+      for (int k = 0; k < 3; k++) v[k] = c * v[k] + s * nxv[k];
+    }
+  }
+
+  // Scale a vector back onto the sphere |v| <= limit (Coulomb, rolling, pivoting limits);
+  // returns the resulting length.
+  inline double limit_length(double *v, double limit)
+  {
+    const double mag = std::sqrt(dot3(v, v));
+    if (mag > limit) {
+      const double scale = mag > 0.0 ? limit / mag : 0.0;
+      for (int k = 0; k < 3; k++) v[k] *= scale;
+      return limit;
+    }
+    return mag;
+  }
+
+  // MODEL 2.4: incremental tangential spring dF_T = K_T du_T, du_T = (tangential relative
+  // velocity of the contact points) dt, then |F_T| <= mu F_Ne. Returns |F_T|.
+  inline double tangential_spring(double *ft, double kt, const double *slip_rate, double dt,
+                                  double limit)
+  {
+    for (int k = 0; k < 3; k++) ft[k] += kt * slip_rate[k] * dt;
+    return limit_length(ft, limit);
+  }
+
+  // MODEL 2.5: incremental moment spring dGamma = K dOmega dt, then |Gamma| <= mu F_Ne.
+  // Returns |Gamma|.
+  inline double moment_spring(double *moment, double k, const double *rotation_rate, double dt,
+                              double limit)
+  {
+    for (int m = 0; m < 3; m++) moment[m] += k * rotation_rate[m] * dt;
+    return limit_length(moment, limit);
+  }
+
+}    // namespace Wetgran
+}    // namespace LAMMPS_NS
+
+#endif
