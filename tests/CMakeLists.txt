@@ -1,1 +1,54 @@
-# tests
+# WETGRAN test suite (ctest). C++ unit tests drive LAMMPS through its library interface
+# (the build with WETGRAN compiled in); example regression tests run examples/*/in.* with
+# build/lmp and, through `plugin load`, with the stock LAMMPS.
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+
+# Open MPI refuses to run as root unless told; only the tests get this permission
+set(WETGRAN_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_btl_vader_single_copy_mechanism=none)
+
+if(NOT WETGRAN_BUILD_LMP)
+  message(FATAL_ERROR "The test suite needs WETGRAN_BUILD_LMP=ON (the unit tests link the "
+    "LAMMPS library with WETGRAN compiled in)")
+endif()
+
+file(GLOB WETGRAN_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(wetgran_unit_tests unit/main.cpp unit/wetgran_fixture.cpp ${WETGRAN_UNIT_TESTS})
+target_include_directories(wetgran_unit_tests PRIVATE ${LAMMPS_SOURCE_DIR} ${WETGRAN_PACKAGE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(wetgran_unit_tests PRIVATE LAMMPS_SMALLBIG
+  WETGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(wetgran_unit_tests PRIVATE lammps GTest::gtest MPI::MPI_CXX)
+
+include(GoogleTest)
+gtest_discover_tests(wetgran_unit_tests
+  TEST_FILTER "-Mpi*"
+  PROPERTIES ENVIRONMENT "${WETGRAN_TEST_ENV}" LABELS unit
+  DISCOVERY_TIMEOUT 60)
+
+# the MPI invariance tests compare 2 ranks with 1 rank inside one mpirun -np 2
+add_test(NAME mpi.two_ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} -np 2 $<TARGET_FILE:wetgran_unit_tests> --gtest_filter=Mpi*)
+set_tests_properties(mpi.two_ranks PROPERTIES ENVIRONMENT "${WETGRAN_TEST_ENV}" LABELS mpi
+  TIMEOUT 600)
+
+# example regression tests and the plugin == compiled-in check
+set(WETGRAN_STOCK_LMP "")
+if(LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/lmp)
+  set(WETGRAN_STOCK_LMP ${LAMMPS_BINARY_DIR}/lmp)
+endif()
+file(GLOB WETGRAN_EXAMPLE_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/examples/*)
+foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
+  if(EXISTS ${_dir}/regression.yaml)
+    get_filename_component(_name ${_dir} NAME)
+    add_test(NAME example.${_name}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_examples.py
+        --lmp $<TARGET_FILE:lmp> --stock-lmp "${WETGRAN_STOCK_LMP}"
+        --plugin $<TARGET_FILE:wetgranplugin> --mpirun ${MPIEXEC_EXECUTABLE}
+        --workdir ${CMAKE_BINARY_DIR}/test-runs/${_name} ${_dir})
+    set_tests_properties(example.${_name} PROPERTIES ENVIRONMENT "${WETGRAN_TEST_ENV}"
+      LABELS example TIMEOUT 900)
+  endif()
+endforeach()

@@ -6,10 +6,11 @@
 #include "pair_wetgran.h"
 
 #include "atom.h"
+#include "lmptype.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_neigh_history.h"
+#include "fix_wetgran_history.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -40,7 +41,7 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
     surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
-    rpr_on(false), smallest_radius(0.0), fix_history(nullptr), neighprev(0)
+    rpr_on(false), damping_on(false), smallest_radius(0.0), fix_history(nullptr), neighprev(0)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
@@ -220,7 +221,7 @@ void PairWetgran::init_style()
   const int nt = ntypes + 1;
   normal_law = NormalLaw::UNSET;
   capillary_law = CapillaryLaw::NONE;
-  friction_on = rpr_on = false;
+  friction_on = rpr_on = damping_on = false;
   bool scaled_default = false;
   int ni = 0, nj = 0, ci = 0, cj = 0;
   for (int i = 1; i <= ntypes; i++) {
@@ -251,18 +252,20 @@ void PairWetgran::init_style()
         if (c.scaled_volume && c.scaled_rmin == 0.0) scaled_default = true;
       }
       friction_on = friction_on || c.friction;
+      damping_on = damping_on || damping_ratio[i][j] > 0.0;
       rpr_on = rpr_on || c.rpr();
     }
   }
   if (normal_law == NormalLaw::UNSET) error->all(FLERR, "Pair wetgran: no pair_coeff given");
 
   const bool wet = capillary_law != CapillaryLaw::NONE;
-  layout.build(wet, friction_on, normal_law == NormalLaw::HERTZ, rpr_on);
+  layout.build(wet, damping_on, friction_on, normal_law == NormalLaw::HERTZ, rpr_on);
   if (!restart_layout.empty() && restart_layout != layout.signature())
     error->all(FLERR,
                "Pair wetgran: the restart file holds pair history '{}' but the current "
                "coefficients need '{}'",
                restart_layout, layout.signature());
+  restart_layout.clear();    // checked once, at the first run after read_restart
 
   update_radius_range();
   if (scaled_default && smallest_radius <= 0.0)
@@ -283,12 +286,13 @@ void PairWetgran::init_style()
   // layout change between runs (mechanisms switched on or off) starts a new history
 
   if (history) {
-    const auto cmd = fmt::format("{} all NEIGH_HISTORY {}", HISTORY_FIX_ID, layout.total());
+    const auto cmd =
+        fmt::format("{} all NEIGH_HISTORY/WETGRAN {}", HISTORY_FIX_ID, layout.total());
     if (!fix_history) {
       fix_history =
-          dynamic_cast<FixNeighHistory *>(modify->replace_fix(HISTORY_DUMMY_ID, cmd, 1));
-    } else if (fix_history->get_dnum() != layout.total()) {
-      fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(HISTORY_FIX_ID, cmd, 1));
+          dynamic_cast<FixWetgranHistory *>(modify->replace_fix(HISTORY_DUMMY_ID, cmd, 1));
+    } else if (history_signature != layout.signature()) {
+      fix_history = dynamic_cast<FixWetgranHistory *>(modify->replace_fix(HISTORY_FIX_ID, cmd, 1));
     }
     if (!fix_history) error->all(FLERR, "Pair wetgran: could not create fix {}", HISTORY_FIX_ID);
     fix_history->pair = this;
@@ -296,6 +300,7 @@ void PairWetgran::init_style()
     modify->replace_fix(HISTORY_FIX_ID, HISTORY_DUMMY_ID + " all DUMMY", 1);
     fix_history = nullptr;
   }
+  history_signature = layout.signature();
 
   switch (normal_law) {
     case NormalLaw::HERTZ:
@@ -416,6 +421,16 @@ double PairWetgran::init_one(int i, int j)
         : c.kt_mode == TangentialStiffness::RATIO     ? c.kt * c.kn
                                                       : c.kn;
   }
+  // values fix adapt may have changed since pair_coeff checked them
+  if (damping_ratio[i][j] < 0.0 || damping_ratio[i][j] >= 1.0)
+    error->all(FLERR, "Pair wetgran: types {} {}: damping {} must be in [0, 1)", i, j,
+               damping_ratio[i][j]);
+  if (friction_coeff[i][j] < 0.0)
+    error->all(FLERR, "Pair wetgran: types {} {}: friction coefficient {} must be >= 0", i, j,
+               friction_coeff[i][j]);
+  if (surface_tension[i][j] < 0.0)
+    error->all(FLERR, "Pair wetgran: types {} {}: surface tension {} must be >= 0", i, j,
+               surface_tension[i][j]);
   p.damping = damping_ratio[i][j];
   p.mu = c.friction ? friction_coeff[i][j] : 0.0;
   if (c.rolling) {
@@ -502,17 +517,30 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
   // normal elasticity and damping (MODEL 2.1, 2.2)
 
   double overlap = 0.0, kn = 0.0;
+  const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
+  const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
   if (contact) {
     overlap = -gap;
+    out.overlap = overlap;
     const Elastic e =
         NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap) : linear_normal(p.kn, overlap);
-    const double mi = atom->rmass[i], mj = atom->rmass[j];
-    const double meff = mi * mj / (mi + mj);
-    const double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
     out.fne = e.force;
     kn = e.stiffness;
-    out.fn = e.force + normal_damping(p.damping, meff, kn, dot3(vrel, n));
+    out.fn = e.force;
+    if (layout.gap_rate != HistoryLayout::ABSENT) {
+      // setup reuses the dh/dt of the last step (velocities are then a half step later)
+      const double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
+      double gap_rate = dot3(vrel, n);
+      if (advance)
+        hist[layout.gap_rate] = gap_rate;
+      else if (previous_overlap > 0.0)
+        gap_rate = hist[layout.gap_rate];
+      const double mi = atom->rmass[i], mj = atom->rmass[j];
+      out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
+    }
   }
+  if (advance && track_overlap) hist[layout.overlap_prev] = overlap;
+  if (advance && !contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
 
   // capillary bridge (MODEL 2.3)
 
@@ -535,16 +563,16 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
       if constexpr (NORMAL == NormalLaw::HERTZ) {
         kt = p.kt_ratio * kn;
         // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
-        const double previous = hist[layout.overlap_prev];
-        if (advance && overlap < previous) {
-          const double scale = std::sqrt(overlap / previous);
+        if (advance && overlap < previous_overlap) {
+          const double scale = std::sqrt(overlap / previous_overlap);
           for (int k = 0; k < 3; k++) ft[k] *= scale;
         }
-        if (advance) hist[layout.overlap_prev] = overlap;
       }
-      // velocity of i's contact point relative to j's: v_i - v_j + (R_i w_i + R_j w_j) x n
-      const double w[3] = {ri * wi[0] + rj * wj[0], ri * wi[1] + rj * wj[1],
-                           ri * wi[2] + rj * wj[2]};
+      // velocity of i's contact point relative to j's (MODEL 2.4):
+      // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms to the contact point
+      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+      const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
+                           li * wi[2] + lj * wj[2]};
       double slip[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
                         vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
                         vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
@@ -555,7 +583,6 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
         for (int k = 0; k < 3; k++) stored[k] = ft[k];
     } else if (advance) {
       for (int k = 0; k < 3; k++) stored[k] = 0.0;
-      if constexpr (NORMAL == NormalLaw::HERTZ) hist[layout.overlap_prev] = 0.0;
     }
   }
 
@@ -593,7 +620,6 @@ template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
 void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
-  constexpr bool HISTORY = WET || FRICTION || RPR;
   const bool update_history = update->setupflag == 0;
 
   double **x = atom->x;
@@ -605,9 +631,10 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
   const int newton_pair = force->newton_pair;
   const int nt = atom->ntypes + 1;
   const int nhist = layout.total();
+  const bool history = nhist > 0;
 
-  int **firsttouch = HISTORY ? fix_history->firstflag : nullptr;
-  double **firsthistory = HISTORY ? fix_history->firstvalue : nullptr;
+  int **firsttouch = history ? fix_history->firstflag : nullptr;
+  double **firsthistory = history ? fix_history->firstvalue : nullptr;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -621,15 +648,15 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    int *touch = HISTORY ? firsttouch[i] : nullptr;
-    double *allhistory = HISTORY ? firsthistory[i] : nullptr;
+    int *touch = history ? firsttouch[i] : nullptr;
+    double *allhistory = history ? firsthistory[i] : nullptr;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = x[j][0] - xi, dely = x[j][1] - yi, delz = x[j][2] - zi;
       const double rsq = delx * delx + dely * dely + delz * delz;
       const PairParams &p = params[itype * nt + type[j]];
-      double *hist = HISTORY ? allhistory + nhist * jj : nullptr;
+      double *hist = history ? allhistory + nhist * jj : nullptr;
 
       double reach = radi + radius[j];
       bool bridged = false;
@@ -638,21 +665,20 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
         reach += p.bridge.creation;
       }
       PairForces out;
-      if (bridged || rsq < reach * reach)
+      if (bridged || rsq <= reach * reach)
         interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, p, hist, update_history, out);
 
       if (!out.interacting) {
-        if constexpr (HISTORY) {
-          if (touch[jj] && update_history) {
-            touch[jj] = 0;
-            for (int m = 0; m < nhist; m++) hist[m] = 0.0;
-          }
+        if (history && touch[jj] && update_history) {
+          touch[jj] = 0;
+          for (int m = 0; m < nhist; m++) hist[m] = 0.0;
         }
         continue;
       }
-      if constexpr (HISTORY) touch[jj] = 1;
+      if (history) touch[jj] = 1;
 
-      // force on j: F = F_N n + F_T; moment on j: R_j F_T x n + Gamma; opposite on i
+      // force on j: F = F_N n + F_T; moment on j: l_j F_T x n + Gamma, on i: l_i F_T x n - Gamma,
+      // with the lever arms l = R - overlap/2 to the contact point
       const double rinv = 1.0 / std::sqrt(rsq);
       const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
       double fj[3], lever[3] = {0.0, 0.0, 0.0};
@@ -662,15 +688,15 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
         lever[1] = out.ft[2] * n[0] - out.ft[0] * n[2];
         lever[2] = out.ft[0] * n[1] - out.ft[1] * n[0];
       }
-      const double radj = radius[j];
+      const double li = radi - 0.5 * out.overlap, lj = radius[j] - 0.5 * out.overlap;
       for (int k = 0; k < 3; k++) {
         f[i][k] -= fj[k];
-        torque[i][k] += radi * lever[k] - out.moment[k];
+        torque[i][k] += li * lever[k] - out.moment[k];
       }
       if (newton_pair || j < nlocal) {
         for (int k = 0; k < 3; k++) {
           f[j][k] += fj[k];
-          torque[j][k] += radj * lever[k] + out.moment[k];
+          torque[j][k] += lj * lever[k] + out.moment[k];
         }
       }
       // ev_tally_xyz() takes the force on i and x_i - x_j
@@ -696,6 +722,7 @@ void PairWetgran::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   (this->*compute_kernel)(eflag, vflag);
+  if (fix_history && update->setupflag == 0) fix_history->history_advanced();
 }
 
 /* ----------------------------------------------------------------------
@@ -708,17 +735,20 @@ double PairWetgran::single(int i, int j, int itype, int jtype, double rsq, doubl
 {
   std::vector<double> hist(std::max(1, layout.total()), 0.0);
   if (fix_history && layout.total() > 0) {
-    // the pair is stored once, under i or under j when both are owned here
+    // the pair is stored once: under i, or under the owned copy of j (partners are
+    // matched by atom ID, since the other one may be a periodic image)
+    const tagint *tag = atom->tag;
     bool found = false;
     for (int pass = 0; pass < 2 && !found; pass++) {
-      const int a = pass == 0 ? i : j, b = pass == 0 ? j : i;
-      if (a >= atom->nlocal) continue;
+      const int a = pass == 0 ? i : (atom->map_style != Atom::MAP_NONE ? atom->map(tag[j]) : -1);
+      const tagint partner = pass == 0 ? tag[j] : tag[i];
+      if (a < 0 || a >= atom->nlocal) continue;
       const int jnum = list->numneigh[a];
       const int *jlist = list->firstneigh[a];
       const double *allhistory = fix_history->firstvalue[a];
       for (int jj = 0; jj < jnum && !found; jj++) {
         neighprev = (neighprev + 1) % jnum;
-        if ((jlist[neighprev] & NEIGHMASK) != b) continue;
+        if (tag[jlist[neighprev] & NEIGHMASK] != partner) continue;
         const double *src = allhistory + layout.total() * neighprev;
         for (int m = 0; m < layout.total(); m++)
           hist[m] = pass == 0 ? src[m] : layout.swapped(m, src[m]);

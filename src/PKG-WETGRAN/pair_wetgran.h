@@ -44,6 +44,7 @@ namespace Wetgran {
     double fn = 0.0;      // total normal force F_N (positive = repulsive)
     double fne = 0.0;     // elastic normal force F_Ne
     double fcap = 0.0;    // capillary force F_cap (<= 0)
+    double overlap = 0.0;    // -h in contact, else 0
     double ft[3] = {0.0, 0.0, 0.0};        // tangential force on j
     double moment[3] = {0.0, 0.0, 0.0};    // rolling + pivoting moment on j
     double roll = 0.0;     // |Gamma_R|
@@ -109,14 +110,15 @@ class PairWetgran : public Pair {
 
   Wetgran::NormalLaw normal_law;
   Wetgran::CapillaryLaw capillary_law;
-  bool friction_on, rpr_on;
+  bool friction_on, rpr_on, damping_on;
   Wetgran::HistoryLayout layout;
-  std::string restart_layout;    // history layout stored in the restart file, if any
+  std::string restart_layout;       // history layout stored in the restart file, if any
+  std::string history_signature;    // layout of the history fix now in use
 
   std::vector<double> minrad, maxrad;    // radius range of each type
   double smallest_radius;                // over all grains (scaled meniscus volume)
 
-  class FixNeighHistory *fix_history;
+  class FixWetgranHistory *fix_history;
   int neighprev;    // single(): where the last partner was found
 };
 

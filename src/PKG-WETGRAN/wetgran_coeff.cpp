@@ -14,7 +14,6 @@
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::Wetgran;
 using MathConst::DEG2RAD;
-using MathConst::RAD2DEG;
 
 static constexpr const char *GROUPS[] = {"normal",   "damping",  "friction",
                                          "rolling",  "pivoting", "capillary"};
@@ -91,6 +90,8 @@ void parse_normal(Reader &in, Coeff &c)
     bool have_e = false, have_nu = false;
     while (in.next_is("E") || in.next_is("nu")) {
       const std::string key = in.next_word("keyword");
+      if ((key == "E" && have_e) || (key == "nu" && have_nu))
+        in.fail(fmt::format("'{}' given twice in 'normal hertz'", key));
       if (key == "E") {
         c.youngs_modulus = in.number("normal hertz", "E");
         if (c.youngs_modulus <= 0.0)
@@ -124,11 +125,15 @@ void parse_damping(Reader &in, Coeff &c)
 
 void parse_friction(Reader &in, Coeff &c)
 {
-  c.friction = true;
+  c.kt_mode = TangentialStiffness::DEFAULT_RATIO;
+  c.kt = c.mu = 0.0;
+  c.friction = !in.next_is("none");
+  if (!c.friction) {
+    in.next_word("none");
+    return;
+  }
   c.mu = in.number("friction", "mu");
   if (c.mu < 0.0) in.fail(fmt::format("'friction' coefficient must be >= 0, got {}", c.mu));
-  c.kt_mode = TangentialStiffness::DEFAULT_RATIO;
-  c.kt = 0.0;
   if (in.next_is("kt")) {
     in.next_word("kt");
     c.kt_mode = TangentialStiffness::CONSTANT;
@@ -146,7 +151,12 @@ void parse_friction(Reader &in, Coeff &c)
 
 void parse_resistance(Reader &in, const std::string &group, bool &on, double &mu, double &k)
 {
-  on = true;
+  mu = k = 0.0;
+  on = !in.next_is("none");
+  if (!on) {
+    in.next_word("none");
+    return;
+  }
   mu = in.number(group, "mu");
   if (mu < 0.0) in.fail(fmt::format("'{}' coefficient (a length) must be >= 0, got {}", group, mu));
   in.expect(group, "k");
@@ -271,7 +281,7 @@ void Wetgran::parse_groups(const std::vector<std::string> &words, size_t first, 
       parse_capillary(in, c);
 
     if (!in.done() && !is_group_keyword(in.peek()))
-      in.fail(fmt::format("unexpected '{}' after group '{}'", in.peek(), group));
+      in.fail(fmt::format("unknown keyword '{}' after group '{}'", in.peek(), group));
   }
 }
 

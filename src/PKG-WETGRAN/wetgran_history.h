@@ -27,23 +27,26 @@ namespace Wetgran {
 
     // offsets of each mechanism's slots, ABSENT when that mechanism is off
     int bridge = ABSENT;          // bridge flag, 0 or 1 (integer valued)
+    int overlap_prev = ABSENT;    // overlap at the last step (0: no contact then)
+    int gap_rate = ABSENT;        // dh/dt the damping force used at the last step
     int tangential = ABSENT;      // elastic tangential force on j, 3 values
-    int overlap_prev = ABSENT;    // overlap of the previous step (Hertz K_T rescaling)
     int rolling = ABSENT;         // rolling moment on j, 3 values
     int pivoting = ABSENT;        // pivoting moment on j along n, 1 value
 
-    // wet: capillary bridges; friction: tangential spring; hertz: K_T depends on overlap;
-    // rpr: rolling and pivoting springs
-    void build(bool wet, bool friction, bool hertz, bool rpr)
+    // wet: capillary bridges; damped: normal damping (the setup of a run reuses the last
+    // step's dh/dt, so that consecutive runs and restarts continue exactly); friction:
+    // tangential spring; hertz: K_T depends on the overlap; rpr: rolling/pivoting springs
+    void build(bool wet, bool damped, bool friction, bool hertz, bool rpr)
     {
       slots.clear();
       size = 0;
-      // The bridge flag and the scalars (overlap, pivoting moment along n) are unchanged
-      // when i and j swap. The tangential force and the rolling moment are exerted on j;
-      // seen from j they are the opposite vectors, exerted on i.
+      // The bridge flag and the scalars (overlap, dh/dt, pivoting moment along n) are
+      // unchanged when i and j swap. The tangential force and the rolling moment are
+      // exerted on j; seen from j they are the opposite vectors, exerted on i.
       bridge = wet ? add("bridge", 1, +1) : ABSENT;
+      overlap_prev = (damped || (friction && hertz)) ? add("previous_overlap", 1, +1) : ABSENT;
+      gap_rate = damped ? add("gap_rate", 1, +1) : ABSENT;
       tangential = friction ? add("tangential_force", 3, -1) : ABSENT;
-      overlap_prev = (friction && hertz) ? add("previous_overlap", 1, +1) : ABSENT;
       rolling = rpr ? add("rolling_moment", 3, -1) : ABSENT;
       pivoting = rpr ? add("pivoting_moment", 1, +1) : ABSENT;
       parity.assign(size, 1.0);

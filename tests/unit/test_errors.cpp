@@ -1,0 +1,152 @@
+// Bad input: each class of malformed line ends in a LAMMPS error naming what failed.
+#include "wetgran_fixture.h"
+
+#include <gtest/gtest.h>
+
+using namespace wetgran_test;
+
+namespace {
+
+std::string coeff_error(const std::string &coeff)
+{
+  return error_message([&](Sim &s) { two_grains(s, D, D, 1e-6, coeff); });
+}
+
+const std::string NORMAL = "normal hertz E 70e9 nu 0.3 ";
+
+}    // namespace
+
+TEST(Errors, MissingValue)
+{
+  EXPECT_NE(coeff_error("normal hertz E").find("missing value after 'normal hertz E'"),
+            std::string::npos);
+  EXPECT_NE(coeff_error(NORMAL + "friction").find("missing value after 'friction mu'"),
+            std::string::npos);
+}
+
+TEST(Errors, NonNumericValue)
+{
+  const auto msg = coeff_error("normal hertz E abc nu 0.3");
+  EXPECT_NE(msg.find("'normal hertz E' expects a number, got 'abc'"), std::string::npos) << msg;
+}
+
+TEST(Errors, NegativeModulus)
+{
+  const auto msg = coeff_error("normal hertz E -70e9 nu 0.3");
+  EXPECT_NE(msg.find("'normal hertz E' must be > 0, got -70000000000"), std::string::npos) << msg;
+  EXPECT_NE(coeff_error("normal linear kn -1").find("'normal linear kn' must be > 0, got -1"),
+            std::string::npos);
+}
+
+TEST(Errors, PoissonRatioOutOfRange)
+{
+  for (const char *nu : {"0.6", "-1"}) {
+    const auto msg = coeff_error(std::string("normal hertz E 70e9 nu ") + nu);
+    EXPECT_NE(msg.find("'normal hertz nu' must be in (-1, 0.5], got " + std::string(nu)),
+              std::string::npos)
+        << msg;
+  }
+}
+
+TEST(Errors, ContactAngleOutOfRange)
+{
+  for (const char *theta : {"90", "-5"}) {
+    const auto msg = coeff_error(NORMAL + "capillary maugis gamma 0.07 theta " + theta +
+                                 " volume 1e-15");
+    EXPECT_NE(msg.find("'capillary maugis theta' must be in [0, 90) degrees, got " +
+                       std::string(theta)),
+              std::string::npos)
+        << msg;
+  }
+}
+
+TEST(Errors, UnknownKeyword)
+{
+  auto msg = coeff_error(NORMAL + "sticky 1");
+  EXPECT_NE(msg.find("unknown keyword 'sticky'"), std::string::npos) << msg;
+  msg = coeff_error(NORMAL + "capillary maugis gamma 0.07 theta 0 volume 1e-15 colour red");
+  EXPECT_NE(msg.find("unknown keyword 'colour' in 'capillary maugis'"), std::string::npos) << msg;
+  msg = coeff_error("normal hooke kn 1");
+  EXPECT_NE(msg.find("unknown normal law 'hooke'"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-6, NORMAL);
+    s.cmd("pair_style wetgran cutof 1");
+  });
+  EXPECT_NE(msg.find("unknown keyword 'cutof'"), std::string::npos) << msg;
+}
+
+TEST(Errors, DuplicateGroup)
+{
+  const auto msg = coeff_error(NORMAL + "damping 0.5 damping 0.6");
+  EXPECT_NE(msg.find("group 'damping' given twice"), std::string::npos) << msg;
+}
+
+TEST(Errors, MissingNormalGroup)
+{
+  const auto msg = coeff_error("damping 0.5");
+  EXPECT_NE(msg.find("needs a 'normal' group"), std::string::npos) << msg;
+}
+
+TEST(Errors, AtomStyleWithoutRadius)
+{
+  const auto msg = error_message([](Sim &s) {
+    s.cmds("units si\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+           "create_atoms 1 single 0.5 0.5 0.5\nmass 1 1\ncomm_modify vel yes\n"
+           "pair_style wetgran\npair_coeff * * normal linear kn 1\nrun 0\n");
+  });
+  EXPECT_NE(msg.find("requires atom attributes radius, rmass, omega and torque"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(Errors, GhostVelocitiesMissing)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-6, NORMAL);
+    s.cmd("comm_modify vel no");
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("comm_modify vel yes"), std::string::npos) << msg;
+}
+
+TEST(Errors, CutoffShorterThanBridgeRange)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-6, NORMAL + "capillary maugis gamma 0.07 theta 0 volume 1.6e-15");
+    s.cmd("pair_style wetgran cutoff 1.1e-4");
+    s.cmd("pair_coeff * * " + NORMAL + "capillary maugis gamma 0.07 theta 0 volume 1.6e-15");
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("cutoff 0.00011 is shorter than the interaction range"), std::string::npos)
+      << msg;
+}
+
+TEST(Errors, KtWithHertz)
+{
+  const auto msg = coeff_error(NORMAL + "friction 0.3 kt 1e5");
+  EXPECT_NE(msg.find("'friction kt' needs 'normal linear'"), std::string::npos) << msg;
+}
+
+TEST(Errors, CreationBeyondRupture)
+{
+  const auto msg =
+      coeff_error(NORMAL + "capillary maugis gamma 0.07 theta 0 volume 1e-15 rupture 1e-6 "
+                           "creation 2e-6");
+  EXPECT_NE(msg.find("creation' distance 2e-06 exceeds the rupture distance 1e-06"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(Errors, MissingPairCoeffForTypePair)
+{
+  const auto msg = error_message([](Sim &s) {
+    s.cmds("units si\natom_style sphere\nregion box block 0 1e-3 0 1e-3 0 1e-3\n"
+           "create_box 2 box\ncreate_atoms 1 single 5e-4 5e-4 5e-4\n"
+           "create_atoms 2 single 2e-4 2e-4 2e-4\nset group all diameter 1e-4\n"
+           "set group all density 2460\ncomm_modify vel yes\npair_style wetgran\n");
+    s.cmd("pair_coeff 1 1 " + NORMAL);
+    s.cmd("pair_coeff 2 2 " + NORMAL);
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("no pair_coeff for types 1 2"), std::string::npos) << msg;
+}

@@ -1,0 +1,55 @@
+// MPI invariance: run under `mpirun -np 2`; each test compares a 2-rank run with the same
+// run on one rank. Named Mpi* so that the serial ctest entries skip them.
+#include "wetgran_fixture.h"
+
+#include <gtest/gtest.h>
+
+using namespace wetgran_test;
+
+namespace {
+
+std::vector<double> run_gas(MPI_Comm comm, const std::string &newton, int steps,
+                            const std::string &extra = "")
+{
+  Sim s(comm);
+  wet_gas(s, newton);
+  if (!extra.empty()) s.cmds(extra);
+  s.cmd("run " + std::to_string(steps));
+  return state(s);
+}
+
+MPI_Comm self_comm()
+{
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm one;
+  MPI_Comm_split(MPI_COMM_WORLD, me, 0, &one);
+  return one;
+}
+
+}    // namespace
+
+TEST(Mpi, TwoRanksMatchOneRank)
+{
+  int nprocs = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 2) << "run under mpirun -np 2";
+  for (const std::string newton : {"on", "off"}) {
+    const auto two = run_gas(MPI_COMM_WORLD, newton, 3000);
+    MPI_Comm one = self_comm();
+    const auto single = run_gas(one, newton, 3000);
+    MPI_Comm_free(&one);
+    EXPECT_LT(state_difference(two, single), 1e-9) << "newton " << newton;
+  }
+}
+
+TEST(Mpi, HistoryMigratesBetweenRanks)
+{
+  // grains drift through the processor boundary while bridged and sliding
+  const std::string drift = "velocity all set 1.5 0 0 sum yes units box";
+  const auto two = run_gas(MPI_COMM_WORLD, "on", 3000, drift);
+  MPI_Comm one = self_comm();
+  const auto single = run_gas(one, "on", 3000, drift);
+  MPI_Comm_free(&one);
+  EXPECT_LT(state_difference(two, single), 1e-9);
+}
