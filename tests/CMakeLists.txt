@@ -52,3 +52,13 @@ foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
       LABELS example TIMEOUT 900)
   endif()
 endforeach()
+
+# tests of the Python tools (tools/*.py): tests/tools/test_*.py, one ctest entry each
+file(GLOB WETGRAN_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
+foreach(_test ${WETGRAN_TOOL_TESTS})
+  get_filename_component(_name ${_test} NAME_WE)
+  add_test(NAME tools.${_name} COMMAND ${Python3_EXECUTABLE} ${_test}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 300
+    ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};WETGRAN_LMP=$<TARGET_FILE:lmp>")
+endforeach()

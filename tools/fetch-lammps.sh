@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Fetch a pinned LAMMPS source tree from Debian's source package `lammps`, verify its
 # checksum and unpack it into the cache. Prints the path of the unpacked tree on stdout.
+#   4Feb2025: lammps 20250204+dfsg.1-2 (Debian 13 "trixie"), the default
+#   4Jul2026: lammps 20260704+dfsg-2 (Debian unstable "sid"), for compatibility checks
 #
 #   tools/fetch-lammps.sh [4Feb2025|4Jul2026]
 #
@@ -18,10 +20,10 @@ case "$release" in
     sha256=3671165bd52fad36734e0a9136c5bc5ecb225e03988f8c89aa13366a8b53b1c7
     ;;
   4Jul2026)
-    debver=${WETGRAN_LAMMPS_DEBVER:-}
-    suite=${WETGRAN_LAMMPS_SUITE:-sid}
-    orig=
-    sha256=${WETGRAN_LAMMPS_SHA256:-}
+    debver=20260704+dfsg-2
+    suite=sid
+    orig=lammps_20260704+dfsg.orig.tar.gz
+    sha256=cddbc45a047416bd48a4a0b87f24a5b61b3446982b74d18cafe619c22b17eb62
     ;;
   *)
     echo "fetch-lammps: unknown LAMMPS release '$release' (known: 4Feb2025, 4Jul2026)" >&2
@@ -57,31 +59,19 @@ aptopts=(-o "Dir::Etc::SourceList=$aptdir/sources.list" -o "Dir::Etc::SourcePart
 echo "fetch-lammps: reading the $suite source index (temporary deb-src entry)" >&2
 apt-get "${aptopts[@]}" update -qq >&2
 
-if [ -z "$debver" ]; then
-  # Newest 20260704 upload in the suite.
-  debver=$(apt-cache "${aptopts[@]}" showsrc lammps 2>/dev/null | awk '/^Version:/{print $2}' |
-             grep '^20260704' | sort -V | tail -n 1)
-  if [ -z "$debver" ]; then
-    echo "fetch-lammps: no lammps 20260704 source package in suite '$suite'" >&2
-    exit 1
-  fi
-fi
-
 cd "$cache/download"
-[ -n "$orig" ] || orig=$(ls lammps_"${debver%-*}".orig.tar.* 2>/dev/null | head -n 1 || true)
-if [ -z "$orig" ] || [ ! -f "$orig" ] || { [ -n "$sha256" ] && ! echo "$sha256  $orig" | sha256sum -c --status; }; then
+if [ ! -f "$orig" ] || ! echo "$sha256  $orig" | sha256sum -c --status; then
   # Some mirrors refuse the .dsc while serving the tarballs; the orig tarball and its
   # pinned checksum are what matter, so a failure is judged by what arrived.
   apt-get "${aptopts[@]}" source --download-only -qq "lammps=$debver" >&2 ||
     echo "fetch-lammps: apt-get source lammps=$debver reported an error; checking what arrived" >&2
-  [ -n "$orig" ] || orig=$(ls lammps_"${debver%-*}".orig.tar.* 2>/dev/null | head -n 1 || true)
 fi
-if [ -z "$orig" ] || [ ! -f "$orig" ]; then
+if [ ! -f "$orig" ]; then
   echo "fetch-lammps: the source tarball of lammps=$debver did not arrive (suite $suite)" >&2
   exit 1
 fi
 actual=$(sha256sum "$orig" | awk '{print $1}')
-if [ -n "$sha256" ] && [ "$actual" != "$sha256" ]; then
+if [ "$actual" != "$sha256" ]; then
   echo "fetch-lammps: checksum mismatch for $orig" >&2
   echo "  expected $sha256" >&2
   echo "  got      $actual" >&2
@@ -92,7 +82,9 @@ echo "fetch-lammps: $orig sha256 $actual" >&2
 rm -rf "$srcroot"
 mkdir -p "$srcroot"
 tar -xf "$orig" -C "$srcroot"
-top=$(find "$srcroot" -mindepth 1 -maxdepth 1 -type d | head -n 1)
+# the tarball holds either one top folder or the tree itself
+top="$srcroot"
+[ -f "$top/src/version.h" ] || top=$(find "$srcroot" -mindepth 1 -maxdepth 1 -type d | head -n 1)
 if [ ! -f "$top/src/version.h" ]; then
   echo "fetch-lammps: $orig does not unpack to a LAMMPS tree" >&2
   exit 1

@@ -726,12 +726,12 @@ void PairWetgran::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   one pair for compute pair/local: svector = F_N, F_Ne, F_cap, |F_T|, gap,
-   bridge flag, |Gamma_R|, |Gamma_P|; the history is read, never advanced
+   what the pair (i, j) exerts now, i owned, j owned or ghost, from the
+   stored history, which is read and never advanced; used by single() and
+   the analysis computes
 ------------------------------------------------------------------------- */
 
-double PairWetgran::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                           double /*factor_lj*/, double &fforce)
+void PairWetgran::pair_forces(int i, int j, PairForces &out)
 {
   std::vector<double> hist(std::max(1, layout.total()), 0.0);
   if (fix_history && layout.total() > 0) {
@@ -756,10 +756,21 @@ double PairWetgran::single(int i, int j, int itype, int jtype, double rsq, doubl
       }
     }
   }
-  PairForces out;
-  const PairParams &p = params[itype * (atom->ntypes + 1) + jtype];
+  out = PairForces();
+  const PairParams &p = params[atom->type[i] * (atom->ntypes + 1) + atom->type[j]];
   (this->*single_kernel)(i, j, p, hist.data(), out);
+}
 
+/* ----------------------------------------------------------------------
+   one pair for compute pair/local: svector = F_N, F_Ne, F_cap, |F_T|, gap,
+   bridge flag, |Gamma_R|, |Gamma_P|
+------------------------------------------------------------------------- */
+
+double PairWetgran::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq,
+                           double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  PairForces out;
+  pair_forces(i, j, out);
   const double r = std::sqrt(rsq);
   svector[0] = out.fn;
   svector[1] = out.fne;

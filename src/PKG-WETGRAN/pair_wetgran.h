@@ -74,6 +74,10 @@ class PairWetgran : public Pair {
   void read_restart_settings(FILE *) override;
   double memory_usage() override;
 
+  // What the pair (i, j) exerts now (i owned, j owned or ghost), from the stored history;
+  // n points from i to j, forces and moments are those on j.
+  void pair_forces(int i, int j, Wetgran::PairForces &out);
+
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 
  protected:
