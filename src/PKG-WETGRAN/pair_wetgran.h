@@ -14,6 +14,7 @@ PairStyle(wetgran,PairWetgran);
 #ifndef LMP_PAIR_WETGRAN_H
 #define LMP_PAIR_WETGRAN_H
 
+#include "atom.h"
 #include "pair.h"
 #include "wetgran_capillary.h"
 #include "wetgran_coeff.h"
@@ -77,6 +78,11 @@ class PairWetgran : public Pair {
   // What the pair (i, j) exerts now (i owned, j owned or ghost), from the stored history;
   // n points from i to j, forces and moments are those on j.
   void pair_forces(int i, int j, Wetgran::PairForces &out);
+  // the constants of a type pair (valid after init)
+  const Wetgran::PairParams &pair_params(int itype, int jtype) const
+  {
+    return params[itype * (atom->ntypes + 1) + jtype];
+  }
 
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 
