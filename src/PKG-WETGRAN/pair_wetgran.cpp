@@ -41,7 +41,8 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
     surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
-    rpr_on(false), damping_on(false), smallest_radius(0.0), fix_history(nullptr), neighprev(0)
+    rpr_on(false), damping_on(false), smallest_radius(0.0), fix_history(nullptr),
+    cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
@@ -302,6 +303,14 @@ void PairWetgran::init_style()
   }
   history_signature = layout.signature();
 
+  // grain velocities are relative to the affine motion of a wetgran/cell: contacts see
+  // the affine relative velocity too
+  cell_strain_rate = nullptr;
+  for (const auto &ifix : modify->get_fix_by_style("^wetgran/cell$")) {
+    int dim = 0;
+    cell_strain_rate = static_cast<const double *>(ifix->extract("strain_rate", dim));
+  }
+
   switch (normal_law) {
     case NormalLaw::HERTZ:
       switch (capillary_law) {
@@ -513,6 +522,10 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
   const double *wi = atom->omega[i], *wj = atom->omega[j];
   const double dt = advance ? update->dt : 0.0;
   const double spin = dt * 0.5 * (dot3(wi, n) + dot3(wj, n));
+  // velocity of j relative to i, including the affine motion of a stress-controlled cell
+  double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
+  if (cell_strain_rate)
+    for (int k = 0; k < 3; k++) vrel[k] += cell_strain_rate[k] * del[k];
 
   // normal elasticity and damping (MODEL 2.1, 2.2)
 
@@ -529,7 +542,6 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
     out.fn = e.force;
     if (layout.gap_rate != HistoryLayout::ABSENT) {
       // setup reuses the dh/dt of the last step (velocities are then a half step later)
-      const double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
       double gap_rate = dot3(vrel, n);
       if (advance)
         hist[layout.gap_rate] = gap_rate;
@@ -573,9 +585,8 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
       const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
       const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
                            li * wi[2] + lj * wj[2]};
-      double slip[3] = {vi[0] - vj[0] + w[1] * n[2] - w[2] * n[1],
-                        vi[1] - vj[1] + w[2] * n[0] - w[0] * n[2],
-                        vi[2] - vj[2] + w[0] * n[1] - w[1] * n[0]};
+      double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
+                        -vrel[2] + w[0] * n[1] - w[1] * n[0]};
       const double sn = dot3(slip, n);
       for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
       tangential_spring(ft, kt, slip, dt, p.mu * out.fne);

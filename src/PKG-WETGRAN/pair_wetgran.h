@@ -129,6 +129,7 @@ class PairWetgran : public Pair {
   double smallest_radius;                // over all grains (scaled meniscus volume)
 
   class FixWetgranHistory *fix_history;
+  const double *cell_strain_rate;    // (dL/dt)/L of fix wetgran/cell per axis, or null
   int neighprev;    // single(): where the last partner was found
 };
 

@@ -53,3 +53,13 @@ TEST(Mpi, HistoryMigratesBetweenRanks)
   MPI_Comm_free(&one);
   EXPECT_LT(state_difference(two, single), 1e-9);
 }
+
+TEST(Mpi, CellCompressionTwoRanksMatchOneRank)
+{
+  const std::string cell = "fix cell all wetgran/cell iso 2e4";
+  const auto two = run_gas(MPI_COMM_WORLD, "on", 3000, cell);
+  MPI_Comm one = self_comm();
+  const auto single = run_gas(one, "on", 3000, cell);
+  MPI_Comm_free(&one);
+  EXPECT_LT(state_difference(two, single), 1e-9);
+}

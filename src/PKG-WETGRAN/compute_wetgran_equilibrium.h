@@ -1,0 +1,45 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   compute wetgran/equilibrium: the equilibrium criteria of MODEL.md 4.
+   See doc/compute_wetgran_equilibrium.rst.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(wetgran/equilibrium,ComputeWetgranEquilibrium);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_WETGRAN_EQUILIBRIUM_H
+#define LMP_COMPUTE_WETGRAN_EQUILIBRIUM_H
+
+#include "compute.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class ComputeWetgranEquilibrium : public Compute {
+ public:
+  ComputeWetgranEquilibrium(class LAMMPS *, int, char **);
+  void init() override;
+  double compute_scalar() override;
+  void compute_vector() override;
+
+ private:
+  // tolerances of the four criteria, relative to F_1, F_1 d, F_1/d^2, F_1 d
+  double tol_force, tol_moment, tol_stress, tol_kinetic;
+  double diameter_user, f0_user, pressure_user;    // 0 = taken from grains, pair, cell
+  bool rotational_energy;    // criterion 4 counts rotation too (energy total)
+  std::string cell_id;
+  class FixWetgranCell *cell;
+
+  double diameter, f0;    // reference scales in use
+  double values[6];       // ratios of the four criteria, satisfied flag, F_1
+  void evaluate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
