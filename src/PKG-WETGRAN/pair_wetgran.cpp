@@ -192,6 +192,26 @@ void PairWetgran::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
+template <NormalLaw NORMAL> void PairWetgran::bind_capillary()
+{
+  switch (capillary_law) {
+    case CapillaryLaw::NONE:
+      return bind_friction<NORMAL, CapillaryLaw::NONE>();
+    case CapillaryLaw::MAUGIS:
+      return bind_friction<NORMAL, CapillaryLaw::MAUGIS>();
+    case CapillaryLaw::SOULIE:
+      return bind_friction<NORMAL, CapillaryLaw::SOULIE>();
+  }
+}
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY> void PairWetgran::bind_friction()
+{
+  if (friction_on)
+    bind_kernels<NORMAL, CAPILLARY, true>(rpr_on);
+  else
+    bind_kernels<NORMAL, CAPILLARY, false>(rpr_on);
+}
+
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION>
 void PairWetgran::bind_kernels(bool rpr)
 {
@@ -311,39 +331,10 @@ void PairWetgran::init_style()
     cell_strain_rate = static_cast<const double *>(ifix->extract("strain_rate", dim));
   }
 
-  switch (normal_law) {
-    case NormalLaw::HERTZ:
-      switch (capillary_law) {
-        case CapillaryLaw::NONE:
-          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::NONE, true>(rpr_on)
-                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::NONE, false>(rpr_on);
-          break;
-        case CapillaryLaw::MAUGIS:
-          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::MAUGIS, true>(rpr_on)
-                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::MAUGIS, false>(rpr_on);
-          break;
-        case CapillaryLaw::SOULIE:
-          friction_on ? bind_kernels<NormalLaw::HERTZ, CapillaryLaw::SOULIE, true>(rpr_on)
-                      : bind_kernels<NormalLaw::HERTZ, CapillaryLaw::SOULIE, false>(rpr_on);
-          break;
-      }
-      break;
-    default:
-      switch (capillary_law) {
-        case CapillaryLaw::NONE:
-          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::NONE, true>(rpr_on)
-                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::NONE, false>(rpr_on);
-          break;
-        case CapillaryLaw::MAUGIS:
-          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::MAUGIS, true>(rpr_on)
-                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::MAUGIS, false>(rpr_on);
-          break;
-        case CapillaryLaw::SOULIE:
-          friction_on ? bind_kernels<NormalLaw::LINEAR, CapillaryLaw::SOULIE, true>(rpr_on)
-                      : bind_kernels<NormalLaw::LINEAR, CapillaryLaw::SOULIE, false>(rpr_on);
-          break;
-      }
-  }
+  if (normal_law == NormalLaw::HERTZ)
+    bind_capillary<NormalLaw::HERTZ>();
+  else
+    bind_capillary<NormalLaw::LINEAR>();
 }
 
 /* ----------------------------------------------------------------------

@@ -100,6 +100,9 @@ class PairWetgran : public Pair {
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void single_pair(int, int, const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;
 
+  // the kernel is chosen once per run: normal law x capillary law x friction x RPR
+  template <Wetgran::NormalLaw NORMAL> void bind_capillary();
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY> void bind_friction();
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION>
   void bind_kernels(bool rpr);
 

@@ -206,12 +206,7 @@ TEST(Capillary, CollisionSticksBelowAndRebondsAboveThreshold)
     const double v0 = ratio * vc;
     Sim s;
     two_grains(s, D, D, 1e-3 * dr, DRY_HERTZ + capillary("maugis", 0, VM));
-    char line[128];
-    snprintf(line, sizeof(line), "set atom 1 vx %.17g", 0.5 * v0);
-    s.cmd(line);
-    snprintf(line, sizeof(line), "set atom 2 vx %.17g", -0.5 * v0);
-    s.cmd(line);
-    s.cmd("fix nve all nve/sphere");
+    head_on(s, v0);
     s.cmd("run 150000");
     const double gap = s.eval("x[2]-x[1]") - D;
     const double v = s.eval("vx[2]-vx[1]");

@@ -46,12 +46,7 @@ double measured_restitution(const std::string &coeff, double v0, double dt, int 
   Sim s;
   two_grains(s, D, D, 1e-13, coeff);
   s.cmd("timestep " + num(dt));
-  char line[128];
-  snprintf(line, sizeof(line), "set atom 1 vx %.17g", 0.5 * v0);
-  s.cmd(line);
-  snprintf(line, sizeof(line), "set atom 2 vx %.17g", -0.5 * v0);
-  s.cmd(line);
-  s.cmd("fix nve all nve/sphere");
+  head_on(s, v0);
   s.cmd("run " + std::to_string(steps));
   EXPECT_GT(s.eval("x[2]-x[1]"), D) << "the grains must have separated";
   return s.eval("vx[2]-vx[1]") / v0;

@@ -12,19 +12,27 @@ const double KR = 0.025 * KN * D * D;
 const double MUR = 0.02 * D;
 
 
-// grain 2 spins at rate w about `axis` (x = along n: pivoting; z: rolling); grain 1 rests
-void check_moment_spring(const std::string &axis, const std::string &group)
+const double DELTA = 1e-4 * D;    // overlap of the pair
+
+// two grains in contact, grain 2 spinning at 1000 rad/s about `axis` (x = along n:
+// pivoting; z: rolling), grain 1 at rest; torques in compute t
+void spinning_pair(Sim &s, const std::string &axis, const std::string &group)
 {
-  const double delta = 1e-4 * D;
-  const double fne = KN * delta;
-  const double w = 1e3, dt = 1e-9;
-  Sim s;
-  two_grains(s, D, D, -delta,
+  two_grains(s, D, D, -DELTA,
              "normal linear kn " + num(KN) + " damping 0 " + group + " " + num(MUR) + " k " +
                  num(KR));
   s.cmd("compute t all property/atom tqx tqy tqz");
-  const int component = axis == "x" ? 1 : 3;
   s.cmd("set atom 2 omega " + std::string(axis == "x" ? "1000 0 0" : "0 0 1000"));
+}
+
+// the moment saturates at mu F_Ne on grain 2, opposite on grain 1
+void check_moment_spring(const std::string &axis, const std::string &group)
+{
+  const double fne = KN * DELTA;
+  const double w = 1e3, dt = 1e-9;
+  Sim s;
+  spinning_pair(s, axis, group);
+  const int component = axis == "x" ? 1 : 3;
   const double limit = MUR * fne;
   const int saturation = static_cast<int>(limit / (KR * w * dt)) + 1;
   s.cmd("run " + std::to_string(saturation + 10));
@@ -39,14 +47,9 @@ void check_moment_spring(const std::string &axis, const std::string &group)
 
 void check_moment_stiffness(const std::string &axis, const std::string &group)
 {
-  const double delta = 1e-4 * D;
   const double w = 1e3, dt = 1e-9;
   Sim s;
-  two_grains(s, D, D, -delta,
-             "normal linear kn " + num(KN) + " damping 0 " + group + " " + num(MUR) + " k " +
-                 num(KR));
-  s.cmd("compute t all property/atom tqx tqy tqz");
-  s.cmd("set atom 2 omega " + std::string(axis == "x" ? "1000 0 0" : "0 0 1000"));
+  spinning_pair(s, axis, group);
   s.cmd("run 5");
   const std::string c = axis == "x" ? "1" : "3";
   const double expected = -KR * w * dt * 5;

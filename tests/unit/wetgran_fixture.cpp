@@ -93,6 +93,13 @@ void two_grains(Sim &s, double d1, double d2, double gap, const std::string &coe
   s.cmd("timestep 1e-9");
 }
 
+void head_on(Sim &s, double v0)
+{
+  s.cmd("set atom 1 vx " + num(0.5 * v0));
+  s.cmd("set atom 2 vx " + num(-0.5 * v0));
+  s.cmd("fix nve all nve/sphere");
+}
+
 void place_second(Sim &s, double d1, double d2, double h)
 {
   char line[256];

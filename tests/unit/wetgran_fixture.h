@@ -55,6 +55,9 @@ std::string error_message(const std::function<void(Sim &)> &body);
 void two_grains(Sim &s, double d1, double d2, double gap, const std::string &coeff,
                 const std::string &newton = "on");
 
+// grains 1 and 2 approach each other along x at relative speed v0, and integrate
+void head_on(Sim &s, double v0);
+
 // move grain 2 (ID 2) to gap h along +x from grain 1 at the origin
 void place_second(Sim &s, double d1, double d2, double h);
 
