@@ -54,6 +54,8 @@ target_include_directories(wetgranplugin PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRA
   ${LAMMPS_SOURCE_DIR})
 target_compile_definitions(wetgranplugin PRIVATE LAMMPS_SMALLBIG)
 target_link_libraries(wetgranplugin PRIVATE MPI::MPI_CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(wetgranplugin PRIVATE Eigen3::Eigen)
 set_target_properties(wetgranplugin PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -1,0 +1,87 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   compute wetgran/contacts: coordination numbers, bridges, liquid content
+   and saturation (MODEL.md section 7); optionally one global array: z(h),
+   P(N_c) or the normal-force distributions. See doc/compute_wetgran_contacts.rst.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(wetgran/contacts,ComputeWetgranContacts);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_WETGRAN_CONTACTS_H
+#define LMP_COMPUTE_WETGRAN_CONTACTS_H
+
+#include "compute.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeWetgranContacts : public Compute {
+ public:
+  ComputeWetgranContacts(class LAMMPS *, int, char **);
+  ~ComputeWetgranContacts() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void compute_vector() override;
+  void compute_array() override;
+  void compute_peratom() override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // the global vector, in this order (doc/compute_wetgran_contacts.rst)
+  enum Value {
+    Z,                   // z = z_c + z_d
+    Z_C,                 // contacts per grain
+    Z_D,                 // distant bridged pairs per grain
+    Z_PLUS,              // compressive contacts (F_N > tolerance) per grain
+    Z_MINUS,             // tensile contacts (F_N < -tolerance) per grain
+    Z_ZERO,              // zero-force contacts (|F_N| <= tolerance) per grain
+    N_CONTACTS,          // number of contacts
+    N_BRIDGES,           // number of bridges (in contact or not)
+    N_DISTANT,           // number of distant bridged pairs
+    LIQUID,              // W = sum of V_m over the bridges
+    SATURATION,          // S_w = W / (box volume - grain volume)
+    Z_RUPTURE,           // z(D_r): neighbours within their rupture distance
+    BRIDGED_FRACTION,    // z_d / (z(D_r) - z_c)
+    MEAN_FN,             // <F_N> over interacting pairs (contacts and distant bridges)
+    N_GRAINS,            // grains in the group
+    SOLID_FRACTION,      // Phi = grain volume / box volume
+    NVALUES
+  };
+
+ private:
+  enum class Table { NONE, ZH, PNC, FORCES };
+  enum class Scale { F0, MEAN, NONE };
+
+  void evaluate();
+  void ensure_peratom();
+
+  class PairWetgran *pair;
+  class NeighList *list;        // copy of the pair's list: interactions
+  class NeighList *gap_list;    // all pairs within reach of the z(h) table
+  double tolerance;             // |F_N| <= tolerance: zero-force contact
+
+  Table table;
+  std::vector<double> zh_values;    // h/d of the z(h) table
+  int pnc_max;                      // last row of P(N_c)
+  int nbins;                        // force histogram
+  double force_lo, force_hi;
+  Scale scale;
+  double mean_diameter;    // <d> of the group at init (z(h) reach)
+  double list_reach;       // cutoff of an own, longer list for z(h); 0 = the pair's
+
+  double *values;
+  double **table_array;
+  int nmax;
+  double **counts;    // per atom: contacts, bridges
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,119 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   WETGRAN - wet granular materials for LAMMPS
+   The pair walk shared by the analysis computes (wetgran/contacts,
+   wetgran/stress, wetgran/clusters): every pair of grains of the group
+   from an occasional half neighbor list, with the rules that make each
+   pair count once whatever the MPI decomposition and newton setting.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_WETGRAN_PAIR_WALK_H
+#define LMP_WETGRAN_PAIR_WALK_H
+
+#include "atom.h"
+#include "compute.h"
+#include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair_wetgran.h"
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace Wetgran {
+
+  // One pair of the walk. i is owned, j owned or ghost; n points from i to j.
+  struct PairSample {
+    int i = 0, j = 0;
+    double del[3] = {0.0, 0.0, 0.0};    // x_j - x_i (the image j is)
+    double r = 0.0;                     // |x_j - x_i|
+    double gap = 0.0;                   // h = r - R_i - R_j
+    // this rank adds the pair to global sums: with newton on a half list holds each pair on
+    // one rank; with newton off an owned/ghost pair is on both ranks and the rank owning the
+    // smaller atom ID takes it
+    bool once = true;
+    // this rank adds j's per-grain counts: j owned, or a ghost with newton on (the counts of
+    // ghosts are then summed into their owners by reverse communication)
+    bool tally_j = true;
+  };
+
+  // The pair style the analysis computes read, or an error naming the compute.
+  inline PairWetgran *analysis_pair(LAMMPS *lmp, const char *style)
+  {
+    auto *pair = dynamic_cast<PairWetgran *>(lmp->force->pair_match("wetgran", 1));
+    if (!pair)
+      lmp->error->all(FLERR, "Compute {} requires pair_style wetgran (not as a hybrid sub-style)",
+                      style);
+    if (!lmp->atom->radius_flag)
+      lmp->error->all(FLERR, "Compute {} requires atom attribute radius", style);
+    if (lmp->atom->map_style == Atom::MAP_NONE)
+      lmp->error->all(FLERR, "Compute {} requires an atom map (atom_modify map array or hash)",
+                      style);
+    return pair;
+  }
+
+  // The occasional half list of an analysis compute, requested with the flags of the pair's
+  // own request (size, history) so that it becomes a copy of the pair's list: then each pair
+  // is visited on the rank where the pair keeps its history, which pair_forces() reads. (A
+  // list built later from moved atoms could, with newton on, give an owned/ghost pair to the
+  // other rank.)
+  inline NeighRequest *request_pair_list(LAMMPS *lmp, Compute *compute, int id = 0)
+  {
+    int flags = NeighConst::REQ_OCCASIONAL;
+    auto *pair_request = lmp->neighbor->find_request(lmp->force->pair);
+    if (pair_request && pair_request->get_size()) flags |= NeighConst::REQ_SIZE;
+    if (lmp->modify->get_fix_by_id(PairWetgran::HISTORY_FIX_ID)) flags |= NeighConst::REQ_HISTORY;
+    auto *req = lmp->neighbor->add_request(compute, flags);
+    req->set_id(id);
+    return req;
+  }
+
+  // Largest gap h = r - R_i - R_j at which the pair can exert a force: its rupture distance
+  // when the type pair is wet, else 0 (contacts only).
+  inline double interaction_range(const PairParams &p, double ri, double rj)
+  {
+    if (!p.bridge.wet) return 0.0;
+    return rupture_distance(p.bridge, ri, rj, meniscus_volume(p.bridge, ri, rj));
+  }
+
+  // Calls visit(const PairSample &) for every pair of the list with both grains in the group
+  // (self images, a grain paired with its own periodic image, are skipped).
+  template <typename Visit>
+  void walk_pairs(LAMMPS *lmp, NeighList *list, int groupbit, Visit &&visit)
+  {
+    Atom *atom = lmp->atom;
+    const double *const *x = atom->x;
+    const double *radius = atom->radius;
+    const int *mask = atom->mask;
+    const tagint *tag = atom->tag;
+    const int nlocal = atom->nlocal;
+    const bool newton = lmp->force->newton_pair != 0;
+
+    PairSample s;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      if (!(mask[i] & groupbit)) continue;
+      const int *jlist = list->firstneigh[i];
+      const int jnum = list->numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (!(mask[j] & groupbit)) continue;
+        if (tag[i] == tag[j]) continue;
+        s.i = i;
+        s.j = j;
+        for (int k = 0; k < 3; k++) s.del[k] = x[j][k] - x[i][k];
+        s.r = std::sqrt(s.del[0] * s.del[0] + s.del[1] * s.del[1] + s.del[2] * s.del[2]);
+        s.gap = s.r - radius[i] - radius[j];
+        s.once = newton || j < nlocal || tag[i] < tag[j];
+        s.tally_j = newton || j < nlocal;
+        visit(static_cast<const PairSample &>(s));
+      }
+    }
+  }
+
+}    // namespace Wetgran
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,194 @@
+// compute wetgran/stress: the stress of a chain by hand, both splits against the virial of
+// compute pressure on a wet gas with every mechanism active (newton on and off), the fabric
+// tensor of a ring, and the mean-force identity P = Phi z <F_N> / (pi d^2) on a compressed
+// FCC crystal at rest.
+#include "test_analysis_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace wetgran_test;
+
+namespace {
+
+// rows of the global array; columns xx, yy, zz, xy, xz, yz
+enum { TOTAL, CONTACT, DISTANT, CAPILLARY, ELASTIC, VISCOUS, TANGENTIAL, NPARTS };
+// the global vector
+enum { FXX, FYY, FZZ, FXY, FXZ, FYZ, F1, F2, F3, N_CONTACTS, MEAN_STRESS, NVALUES };
+
+// contacts compute vector entries used here
+enum { C_Z = 0, C_N_CONTACTS = 6, C_N_DISTANT = 8, C_MEAN_FN = 13, C_PHI = 15 };
+
+}    // namespace
+
+TEST(Stress, ChainByHand)
+{
+  // chain along x: compressive contact, tensile contact, distant bridge at 0.02 d
+  const double gaps[] = {-1e-3 * D, -1e-6 * D, 0.02 * D, 0.3 * D};
+  const double box[3] = {40 * D, 10 * D, 10 * D};
+  std::vector<Grain> grains;
+  double x = box[0] - 1.5 * D;    // straddles the periodic boundary
+  for (int k = 0; k < 5; k++) {
+    grains.push_back({std::fmod(x, box[0]), 5 * D, 5 * D, D});
+    if (k < 4) x += D + gaps[k];
+  }
+  const double r[3] = {D + gaps[0], D + gaps[1], D + gaps[2]};
+  const double fne[3] = {hertz_force(1e-3 * D), hertz_force(1e-6 * D), 0.0};
+  const double fcap[3] = {-F0, -F0, maugis_force(0.02 * D)};
+  const double volume = box[0] * box[1] * box[2];
+  auto sum = [&](auto term) {
+    return (term(0) * r[0] + term(1) * r[1] + term(2) * r[2]) / volume;
+  };
+  const double fn[3] = {fne[0] + fcap[0], fne[1] + fcap[1], fcap[2]};
+  const double total = sum([&](int k) {
+    return fn[k];
+  });
+  const double contact = (fn[0] * r[0] + fn[1] * r[1]) / volume;
+
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    build(s, grains, box, analysis_coeff(), newton, "compute st all wetgran/stress");
+    const auto a = global_array(s, "st");
+    ASSERT_EQ(a.size(), static_cast<size_t>(NPARTS));
+    ASSERT_EQ(a[0].size(), 6u);
+    // positions near the periodic boundary carry round-off of ~1e-11 relative on the overlaps
+    const double tol = 1e-9 * std::fabs(total);
+    EXPECT_NEAR(a[TOTAL][0], total, tol);
+    EXPECT_NEAR(a[CONTACT][0], contact, tol);
+    EXPECT_NEAR(a[DISTANT][0], fn[2] * r[2] / volume, tol);
+    EXPECT_NEAR(a[CAPILLARY][0], sum([&](int k) {
+                  return fcap[k];
+                }),
+                tol);
+    EXPECT_NEAR(a[ELASTIC][0], sum([&](int k) {
+                  return fne[k];
+                }),
+                tol);
+    EXPECT_NEAR(a[VISCOUS][0], 0.0, tol);       // at rest
+    EXPECT_DOUBLE_EQ(a[TANGENTIAL][0], 0.0);    // frictionless
+    for (int p = 0; p < NPARTS; p++)
+      for (int c = 1; c < 6; c++) EXPECT_NEAR(a[p][c], 0.0, tol) << "part " << p << " comp " << c;
+
+    const auto v = global_vector(s, "st");
+    ASSERT_EQ(v.size(), static_cast<size_t>(NVALUES));
+    EXPECT_DOUBLE_EQ(v[N_CONTACTS], 2);
+    EXPECT_NEAR(v[FXX], 1, 1e-12);
+    EXPECT_NEAR(v[FYY] + v[FZZ] + std::fabs(v[FXY]) + std::fabs(v[FXZ]) + std::fabs(v[FYZ]), 0,
+                1e-12);
+    EXPECT_NEAR(v[F1], 1, 1e-12);
+    EXPECT_NEAR(v[F2], 0, 1e-12);
+    EXPECT_NEAR(v[F3], 0, 1e-12);
+    EXPECT_NEAR(v[MEAN_STRESS], total / 3, tol);
+  }
+}
+
+TEST(Stress, SplitsAddUpToComputePressure)
+{
+  // wet polydisperse gas with damping, friction, rolling and pivoting: contacts, distant
+  // bridges and every force part occur; compute pressure NULL virial is P = W/V nktv2p
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    wet_gas(s, newton);
+    s.cmds("compute p all pressure NULL virial\ncompute st all wetgran/stress\n"
+           "compute c all wetgran/contacts\n"
+           "thermo_style custom step c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6]\nthermo 1000");
+    s.cmd("run 4500 post no");
+    double p[6], scale = 0;
+    for (int k = 0; k < 6; k++) {
+      p[k] = s.eval("c_p[" + std::to_string(k + 1) + "]");
+      scale = std::max(scale, std::fabs(p[k]));
+    }
+    ASSERT_GT(scale, 0.0);
+    const auto c = global_vector(s, "c");
+    EXPECT_GT(c[C_N_CONTACTS], 0);
+    EXPECT_GT(c[C_N_DISTANT], 0);
+    const auto a = global_array(s, "st");
+    double parts_scale[NPARTS] = {0};
+    for (int k = 0; k < 6; k++) {
+      EXPECT_NEAR(a[TOTAL][k], p[k], 1e-10 * scale) << "component " << k;
+      EXPECT_NEAR(a[CONTACT][k] + a[DISTANT][k], a[TOTAL][k], 1e-12 * scale) << "component " << k;
+      EXPECT_NEAR(a[CAPILLARY][k] + a[ELASTIC][k] + a[VISCOUS][k] + a[TANGENTIAL][k], a[TOTAL][k],
+                  1e-12 * scale)
+          << "component " << k;
+      for (int r = 0; r < NPARTS; r++)
+        parts_scale[r] = std::max(parts_scale[r], std::fabs(a[r][k]));
+    }
+    for (int r : {CONTACT, DISTANT, CAPILLARY, ELASTIC, VISCOUS, TANGENTIAL})
+      EXPECT_GT(parts_scale[r], 0.0) << "part " << r << " never active";
+  }
+}
+
+TEST(Stress, FabricOfARing)
+{
+  // 12 grains on a circle in the xy plane, neighbours overlapping by 1e-4 d
+  const int n = 12;
+  const double radius = D * (1 - 1e-4) / (2 * std::sin(PI / n));
+  const double box[3] = {20 * D, 20 * D, 20 * D};
+  std::vector<Grain> grains;
+  for (int k = 0; k < n; k++) {
+    const double a = 2 * PI * k / n;
+    grains.push_back({10 * D + radius * std::cos(a), 10 * D + radius * std::sin(a), 10 * D, D});
+  }
+  Sim s;
+  build(s, grains, box, analysis_coeff(), "on", "compute st all wetgran/stress");
+  const auto v = global_vector(s, "st");
+  EXPECT_DOUBLE_EQ(v[N_CONTACTS], 12);
+  EXPECT_NEAR(v[FXX], 0.5, 1e-12);
+  EXPECT_NEAR(v[FYY], 0.5, 1e-12);
+  EXPECT_NEAR(v[FZZ], 0.0, 1e-12);
+  EXPECT_NEAR(v[FXY], 0.0, 1e-12);
+  EXPECT_NEAR(v[F1], 0.5, 1e-12);
+  EXPECT_NEAR(v[F2], 0.5, 1e-12);
+  EXPECT_NEAR(v[F3], 0.0, 1e-12);
+}
+
+TEST(Stress, MeanForceIdentityOnCompressedCrystal)
+{
+  // FCC crystal of equal frictionless grains, nearest neighbours overlapping by delta: each
+  // grain is at rest by symmetry. With all F_N equal, P = (1/3V) sum F_N r gives
+  // P = Phi z <F_N> / (pi d^2) * (1 - delta/d): the identity holds to O(delta/d).
+  const double eps = 1e-3;    // delta/d
+  const double a = std::sqrt(2.0) * D * (1 - eps);
+  for (const std::string capillary :
+       {std::string(), " capillary maugis gamma 0.0727 theta 0 volume " + num(VM)}) {
+    SCOPED_TRACE(capillary.empty() ? "dry" : "wet");
+    Sim s;
+    s.cmds("units si\natom_style sphere\natom_modify map array\nboundary p p p\n"
+           "comm_modify vel yes\nlattice fcc " +
+           num(a) + "\nregion box block 0 3 0 3 0 3\ncreate_box 1 box\ncreate_atoms 1 box\n");
+    s.cmd("set group all diameter " + num(D));
+    s.cmd("set group all density 2460");
+    s.cmd("pair_style wetgran");
+    s.cmd("pair_coeff * * normal hertz E 70e9 nu 0.3 damping 0.5" + capillary);
+    s.cmds("neighbor " + num(0.1 * D) +
+           " bin\ntimestep 1e-9\nfix nve all nve/sphere\n"
+           "compute p all pressure NULL virial\ncompute c all wetgran/contacts\n"
+           "thermo_style custom step c_p\nthermo 100");
+    s.cmd("run 200 post no");
+    const auto f = s.gather("f", 3);
+    double fmax = 0;
+    for (double fk : f) fmax = std::max(fmax, std::fabs(fk));
+    const auto c = global_vector(s, "c");
+    EXPECT_DOUBLE_EQ(c[C_Z], 12);
+    EXPECT_LT(fmax, 1e-9 * std::fabs(c[C_MEAN_FN])) << "not at rest";
+    const double p = s.eval("c_p");
+    const double identity = c[C_PHI] * c[C_Z] * c[C_MEAN_FN] / (PI * D * D);
+    ASSERT_GT(p, 0.0);
+    // the relative deviation is exactly delta/(d - delta) for a uniform crystal
+    EXPECT_NEAR(identity / p - 1, eps / (1 - eps), 1e-6 * eps);
+    EXPECT_LT(std::fabs(identity / p - 1), 1.01 * eps);
+  }
+}
+
+TEST(Stress, Errors)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-4 * D, analysis_coeff());
+    s.cmd("compute st all wetgran/stress fabric");
+  });
+  EXPECT_NE(msg.find("Compute wetgran/stress: unknown keyword 'fabric'"), std::string::npos) << msg;
+}
