@@ -454,6 +454,7 @@ double PairWetgran::init_one(int i, int j)
     b.rupture = c.rupture;
     b.rupture_value = c.rupture_distance;
     b.creation = c.creation_distance;
+    fix_rupture(b);
   }
   params[i * nt + j] = params[j * nt + i] = p;
 
@@ -473,20 +474,22 @@ double PairWetgran::init_one(int i, int j)
 
 /* ----------------------------------------------------------------------
    The interaction law of one pair (MODEL 2): geometry once, then each
-   mechanism. History is read from hist and, when advance is true, advanced in place (never during setup, so that a run continues
-   exactly after a restart).
+   mechanism. del = x_j - x_i, rsq = |del|^2. History is read from hist and,
+   when advance is true, advanced in place (never during setup, so that a
+   run continues exactly after a restart).
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
-void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool advance,
-                           PairForces &out) const
+WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, double rsq,
+                                          const GrainArrays &g, const PairParams &p, double *hist,
+                                          bool advance, PairForces &out) const
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
-  const double *xi = atom->x[i], *xj = atom->x[j];
-  const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-  const double ri = atom->radius[i], rj = atom->radius[j];
-  const double r = std::sqrt(dot3(del, del));
-  const double n[3] = {del[0] / r, del[1] / r, del[2] / r};
+  const double ri = g.radius[i], rj = g.radius[j];
+  const double r = std::sqrt(rsq);
+  const double rinv = 1.0 / r;
+  double *n = out.n;
+  for (int k = 0; k < 3; k++) n[k] = del[k] * rinv;
   const double gap = r - (ri + rj);
   const bool contact = gap < 0.0;
 
@@ -498,10 +501,10 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
     bridged = hist[layout.bridge] != 0.0;
     if (!p.bridge.wet) bridged = false;
     else if (!bridged && gap <= p.bridge.creation) bridged = true;
-    if (bridged) {
+    // the volume enters the force beyond contact, and every Soulie force
+    if (bridged && (gap > 0.0 || CAPILLARY == CapillaryLaw::SOULIE))
       volume = meniscus_volume(p.bridge, ri, rj);
-      if (gap > rupture_distance(p.bridge, ri, rj, volume)) bridged = false;
-    }
+    if (bridged && gap > 0.0 && gap > rupture_distance(p.bridge, ri, rj, volume)) bridged = false;
     if (advance) hist[layout.bridge] = bridged ? 1.0 : 0.0;
   }
   out.bridged = bridged;
@@ -509,8 +512,8 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
   if (!out.interacting) return;
 
   const double dij = 4.0 * ri * rj / (ri + rj);    // d_ij = 2 d_i d_j / (d_i + d_j)
-  const double *vi = atom->v[i], *vj = atom->v[j];
-  const double *wi = atom->omega[i], *wj = atom->omega[j];
+  const double *vi = g.v[i], *vj = g.v[j];
+  const double *wi = g.omega[i], *wj = g.omega[j];
   const double dt = advance ? update->dt : 0.0;
   const double spin = dt * 0.5 * (dot3(wi, n) + dot3(wj, n));
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
@@ -538,7 +541,7 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
         hist[layout.gap_rate] = gap_rate;
       else if (previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
-      const double mi = atom->rmass[i], mj = atom->rmass[j];
+      const double mi = g.rmass[i], mj = g.rmass[j];
       out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
     }
   }
@@ -599,11 +602,10 @@ void PairWetgran::interact(int i, int j, const PairParams &p, double *hist, bool
       double rate[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
       const double pivot_rate = dot3(rate, n);
       for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
-      out.roll = moment_spring(roll, p.k_roll, rate, dt, p.mu_roll * out.fne);
+      moment_spring(roll, p.k_roll, rate, dt, p.mu_roll * out.fne);
       double pivot = stored_pivot + p.k_pivot * pivot_rate * dt;
       const double pivot_limit = p.mu_pivot * out.fne;
       pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
-      out.pivot = std::fabs(pivot);
       for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
       if (advance) {
         for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
@@ -635,6 +637,7 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
   const int nhist = layout.total();
   const bool history = nhist > 0;
 
+  const GrainArrays grains = grain_arrays();
   int **firsttouch = history ? fix_history->firstflag : nullptr;
   double **firsthistory = history ? fix_history->firstvalue : nullptr;
 
@@ -667,9 +670,11 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
         reach += p.bridge.creation;
       }
       PairForces out;
-      if (bridged || rsq <= reach * reach)
-        interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, p, hist, update_history, out);
-
+      if (bridged || rsq <= reach * reach) {
+        const double del[3] = {delx, dely, delz};
+        interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, rsq, grains, p, hist, update_history,
+                                                   out);
+      }
       if (!out.interacting) {
         if (history && touch[jj] && update_history) {
           touch[jj] = 0;
@@ -681,8 +686,7 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
 
       // force on j: F = F_N n + F_T; moment on j: l_j F_T x n + Gamma, on i: l_i F_T x n - Gamma,
       // with the lever arms l = R - overlap/2 to the contact point
-      const double rinv = 1.0 / std::sqrt(rsq);
-      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      const double *n = out.n;
       double fj[3], lever[3] = {0.0, 0.0, 0.0};
       for (int k = 0; k < 3; k++) fj[k] = out.fn * n[k] + out.ft[k];
       if constexpr (FRICTION) {
@@ -715,7 +719,17 @@ template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
 void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
                               PairForces &out) const
 {
-  interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, p, hist, false, out);
+  const double *xi = atom->x[i], *xj = atom->x[j];
+  const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
+  interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, dot3(del, del), grain_arrays(), p, hist,
+                                             false, out);
+}
+
+/* ---------------------------------------------------------------------- */
+
+GrainArrays PairWetgran::grain_arrays() const
+{
+  return {atom->v, atom->omega, atom->radius, atom->rmass};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -780,8 +794,10 @@ double PairWetgran::single(int i, int j, int /*itype*/, int /*jtype*/, double rs
   svector[3] = std::sqrt(dot3(out.ft, out.ft));
   svector[4] = r - atom->radius[i] - atom->radius[j];
   svector[5] = out.bridged ? 1.0 : 0.0;
-  svector[6] = out.roll;
-  svector[7] = out.pivot;
+  // the moment on j is Gamma_R (normal to n) + Gamma_P n
+  const double pivot = dot3(out.moment, out.n);
+  svector[6] = std::sqrt(std::max(0.0, dot3(out.moment, out.moment) - pivot * pivot));
+  svector[7] = std::fabs(pivot);
   // force on i is (x_i - x_j) fforce for the normal part
   fforce = out.fn / r;
   return 0.0;

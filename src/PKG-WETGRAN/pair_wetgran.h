@@ -23,6 +23,13 @@ PairStyle(wetgran,PairWetgran);
 #include <string>
 #include <vector>
 
+// the per-pair law is inlined into the neighbor loop of each kernel
+#if defined(__GNUC__) || defined(__clang__)
+#define WETGRAN_INLINE inline __attribute__((always_inline))
+#else
+#define WETGRAN_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 
 namespace Wetgran {
@@ -40,16 +47,23 @@ namespace Wetgran {
     Bridge bridge;
   };
 
+  // The per-atom arrays the pair law reads, fetched once per force evaluation.
+  struct GrainArrays {
+    const double *const *v;
+    const double *const *omega;
+    const double *radius;
+    const double *rmass;
+  };
+
   // What one pair exerts, as computed by the kernel and reported by single().
   struct PairForces {
     double fn = 0.0;      // total normal force F_N (positive = repulsive)
     double fne = 0.0;     // elastic normal force F_Ne
     double fcap = 0.0;    // capillary force F_cap (<= 0)
     double overlap = 0.0;    // -h in contact, else 0
+    double n[3] = {0.0, 0.0, 0.0};         // unit vector from i to j
     double ft[3] = {0.0, 0.0, 0.0};        // tangential force on j
     double moment[3] = {0.0, 0.0, 0.0};    // rolling + pivoting moment on j
-    double roll = 0.0;     // |Gamma_R|
-    double pivot = 0.0;    // |Gamma_P|
     bool bridged = false;
     bool interacting = false;    // in contact or bridged
   };
@@ -78,6 +92,7 @@ class PairWetgran : public Pair {
   // What the pair (i, j) exerts now (i owned, j owned or ghost), from the stored history;
   // n points from i to j, forces and moments are those on j.
   void pair_forces(int i, int j, Wetgran::PairForces &out);
+  Wetgran::GrainArrays grain_arrays() const;
   // the constants of a type pair (valid after init)
   const Wetgran::PairParams &pair_params(int itype, int jtype) const
   {
@@ -95,7 +110,9 @@ class PairWetgran : public Pair {
   void eval(int, int);
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
-  void interact(int, int, const Wetgran::PairParams &, double *, bool, Wetgran::PairForces &) const;
+  WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::GrainArrays &,
+                               const Wetgran::PairParams &, double *, bool,
+                               Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void single_pair(int, int, const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;

@@ -29,6 +29,7 @@ namespace Wetgran {
     RuptureRule rupture = RuptureRule::WILLETT;
     double rupture_value = 0.0;  // D_r when rupture = VALUE
     double creation = 0.0;       // D_c
+    double rupture_fixed = -1.0; // D_r when it depends on no radius (set by fix_rupture()), else -1
   };
 
   // MODEL 2.3: V_m(ij) = V_0 (R_i^2 + R_j^2) / (2 R_min^2), or constant V_m
@@ -40,6 +41,7 @@ namespace Wetgran {
   // MODEL 2.3: rupture distance D_r for radii ri, rj and meniscus volume v
   inline double rupture_distance(const Bridge &b, double ri, double rj, double v)
   {
+    if (b.rupture_fixed >= 0.0) return b.rupture_fixed;
     switch (b.rupture) {
       case RuptureRule::WILLETT:    // D_r = V_m^(1/3)
         return std::cbrt(v);
@@ -55,6 +57,14 @@ namespace Wetgran {
       default:
         return b.rupture_value;
     }
+  }
+
+  // D_r is the same for every pair of grains with a constant volume and a rule without R
+  inline void fix_rupture(Bridge &b)
+  {
+    b.rupture_fixed = -1.0;
+    if (!b.scaled && b.rupture != RuptureRule::HERMINGHAUS)
+      b.rupture_fixed = rupture_distance(b, 1.0, 1.0, b.volume);
   }
 
   // MODEL 2.3 Maugis: F_cap = -F_0 for h <= 0,

@@ -14,6 +14,8 @@
 namespace LAMMPS_NS {
 namespace Wetgran {
 
+  static constexpr double LENGTH_TOLERANCE = 1e-15;    // relative, below which lengths are kept
+
   struct Elastic {
     double force;        // F_Ne
     double stiffness;    // K_N = dF_Ne/d|h|
@@ -42,57 +44,52 @@ namespace Wetgran {
   }
 
   // Objectivity (MODEL 2.4, 2.5): carry a stored tangential vector with the rigid motion of
-  // the pair. The tilt of n is followed by projecting onto the current tangent plane at
-  // constant length; the spin about n turns it by `spin_angle` = dt n.(omega_i + omega_j)/2.
+  // the pair. The tilt of n is followed by projecting onto the current tangent plane, the spin
+  // about n by turning it through `spin_angle` = dt n.(omega_i + omega_j)/2 (first order,
+  // v + a n x v), both at constant length.
   inline void follow_pair_rotation(double *v, const double *n, double spin_angle)
   {
     const double old_sq = dot3(v, v);
     if (old_sq == 0.0) return;
     const double vn = dot3(v, n);
-    for (int k = 0; k < 3; k++) v[k] -= vn * n[k];
+    const double t[3] = {v[0] - vn * n[0], v[1] - vn * n[1], v[2] - vn * n[2]};
+    const double nxt[3] = {n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2],
+                           n[0] * t[1] - n[1] * t[0]};
+    for (int k = 0; k < 3; k++) v[k] = t[k] + spin_angle * nxt[k];
+    // relative change of the squared length: skipped below a few ulp, where rescaling is noise
+    if (vn * vn + spin_angle * spin_angle * old_sq < LENGTH_TOLERANCE * old_sq) return;
     const double new_sq = dot3(v, v);
     if (new_sq > 0.0) {
       const double scale = std::sqrt(old_sq / new_sq);
       for (int k = 0; k < 3; k++) v[k] *= scale;
     }
-    if (spin_angle != 0.0) {
-      // Rodrigues rotation about n of a vector normal to n: v cos a + (n x v) sin a
-      const double c = std::cos(spin_angle), s = std::sin(spin_angle);
-      const double nxv[3] = {n[1] * v[2] - n[2] * v[1], n[2] * v[0] - n[0] * v[2],
-                             n[0] * v[1] - n[1] * v[0]};
-      for (int k = 0; k < 3; k++) v[k] = c * v[k] + s * nxv[k];
-    }
   }
 
-  // Scale a vector back onto the sphere |v| <= limit (Coulomb, rolling, pivoting limits);
-  // returns the resulting length.
-  inline double limit_length(double *v, double limit)
+  // Scale a vector back onto the sphere |v| <= limit (Coulomb, rolling, pivoting limits).
+  inline void limit_length(double *v, double limit)
   {
-    const double mag = std::sqrt(dot3(v, v));
-    if (mag > limit) {
-      const double scale = mag > 0.0 ? limit / mag : 0.0;
+    const double mag_sq = dot3(v, v);
+    if (mag_sq > limit * limit) {
+      const double scale = limit / std::sqrt(mag_sq);
       for (int k = 0; k < 3; k++) v[k] *= scale;
-      return limit;
     }
-    return mag;
   }
 
   // MODEL 2.4: incremental tangential spring dF_T = K_T du_T, du_T = (tangential relative
-  // velocity of the contact points) dt, then |F_T| <= mu F_Ne. Returns |F_T|.
-  inline double tangential_spring(double *ft, double kt, const double *slip_rate, double dt,
-                                  double limit)
+  // velocity of the contact points) dt, then |F_T| <= mu F_Ne.
+  inline void tangential_spring(double *ft, double kt, const double *slip_rate, double dt,
+                                double limit)
   {
     for (int k = 0; k < 3; k++) ft[k] += kt * slip_rate[k] * dt;
-    return limit_length(ft, limit);
+    limit_length(ft, limit);
   }
 
   // MODEL 2.5: incremental moment spring dGamma = K dOmega dt, then |Gamma| <= mu F_Ne.
-  // Returns |Gamma|.
-  inline double moment_spring(double *moment, double k, const double *rotation_rate, double dt,
-                              double limit)
+  inline void moment_spring(double *moment, double k, const double *rotation_rate, double dt,
+                            double limit)
   {
     for (int m = 0; m < 3; m++) moment[m] += k * rotation_rate[m] * dt;
-    return limit_length(moment, limit);
+    limit_length(moment, limit);
   }
 
 }    // namespace Wetgran
