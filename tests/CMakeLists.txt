@@ -62,3 +62,11 @@ foreach(_test ${WETGRAN_TOOL_TESTS})
   set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 300
     ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};WETGRAN_LMP=$<TARGET_FILE:lmp>")
 endforeach()
+
+# both ways in expose the same styles
+if(WETGRAN_STOCK_LMP)
+  add_test(NAME plugin.same_styles
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_styles.py
+      ${WETGRAN_PACKAGE_DIR} $<TARGET_FILE:lmp> ${WETGRAN_STOCK_LMP} $<TARGET_FILE:wetgranplugin>)
+  set_tests_properties(plugin.same_styles PROPERTIES LABELS plugin TIMEOUT 120)
+endif()

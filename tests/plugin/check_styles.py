@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""The plugin and the compiled-in build expose the same WETGRAN styles.
+
+Collects the PairStyle/FixStyle/ComputeStyle lines of src/PKG-WETGRAN/*.h, then requires
+that `plugin list` in the stock LAMMPS (plugin auto-loaded through LAMMPS_PLUGIN_PATH)
+and `lmp -h` of the compiled-in build both list every one of them.
+
+    check_styles.py <package dir> <compiled-in lmp> <stock lmp> <plugin .so>
+"""
+import glob
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+
+def declared_styles(package):
+    styles = set()
+    for header in glob.glob(os.path.join(package, "*.h")):
+        with open(header) as f:
+            for kind, name in re.findall(r"^(Pair|Fix|Compute)Style\(([^,]+),", f.read(), re.M):
+                styles.add((kind.lower(), name.strip()))
+    return styles
+
+
+def main():
+    package, lmp, stock, plugin = sys.argv[1:5]
+    styles = declared_styles(package)
+    if not styles:
+        print(f"no styles declared in {package}")
+        return 1
+    problems = []
+
+    env = dict(os.environ, LAMMPS_PLUGIN_PATH=os.path.dirname(os.path.abspath(plugin)))
+    with tempfile.TemporaryDirectory() as work:
+        with open(os.path.join(work, "in.list"), "w") as f:
+            f.write("plugin list\n")
+        listing = subprocess.run([stock, "-in", "in.list", "-log", "none"], cwd=work, env=env,
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                 check=True).stdout
+    loaded = set(re.findall(r"^\s*\d+: (\w+) style plugin (\S+)", listing, re.M))
+    for style in sorted(styles):
+        if style not in loaded:
+            problems.append(f"plugin: {style[0]} style {style[1]} not registered")
+    for style in sorted(loaded - styles):
+        problems.append(f"plugin: registers {style[0]} style {style[1]} that no header declares")
+
+    help_text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    sections, current = {}, None
+    for line in help_text.splitlines():
+        header = re.match(r"^\* (\w+) styles", line)
+        if header:
+            current = sections.setdefault(header.group(1).lower(), set())
+        elif line.startswith("*") or line.startswith("-"):
+            current = None
+        elif current is not None:
+            current.update(line.split())
+    for kind, name in sorted(styles):
+        # lmp -h hides internal styles (upper-case names such as the history fix); the unit
+        # tests, which link the compiled-in library, use that one
+        if name.upper() == name:
+            continue
+        if name not in sections.get(kind, set()):
+            problems.append(f"compiled in: {kind} style {name} missing from lmp -h")
+
+    for p in problems:
+        print(p)
+    print(f"{len(styles)} styles checked: {', '.join(n for _, n in sorted(styles))}")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
