@@ -115,3 +115,34 @@ TEST(Normal, HertzRestitutionIndependentOfVelocity)
     }
   }
 }
+
+TEST(Normal, UnitSystems)
+{
+  // the same Hertz contact in si, cgs (E in dyne/cm^2, force in dyne) and real units (E in
+  // atm, force in kcal/mol/Angstrom): E is given in pressure units in every system
+  const double delta = 1e-4 * D;
+  const double si = hertz_force(D, D, delta);
+  struct System {
+    std::string units;
+    double length, pressure, force;    // one SI unit expressed in the system's units
+  } systems[] = {{"si", 1.0, 1.0, 1.0},
+                 {"cgs", 100.0, 10.0, 1e5},
+                 {"real", 1e10, 1.0 / 101325.0, 1.0 / 6.9477e-11}};    // 1 kcal/mol/A = 6.9477e-11 N
+  for (const auto &u : systems) {
+    Sim s;
+    const double d = D * u.length, box = 20 * d;
+    s.cmds("units " + u.units + "\natom_style sphere\natom_modify map array\nboundary p p p\n"
+           "comm_modify vel yes\n");
+    s.cmd("region box block " + num(-box) + " " + num(box) + " " + num(-box) + " " + num(box) +
+          " " + num(-box) + " " + num(box));
+    s.cmd("create_box 1 box");
+    s.cmd("create_atoms 1 single 0 0 0");
+    s.cmd("create_atoms 1 single " + num(d - delta * u.length) + " 0 0");
+    s.cmd("set group all diameter " + num(d));
+    s.cmd("set group all density 1");
+    s.cmd("pair_style wetgran");
+    s.cmd("pair_coeff * * normal hertz E " + num(E * u.pressure) + " nu 0.3");
+    s.cmd("run 0");
+    EXPECT_NEAR(s.eval("fx[2]"), si * u.force, 2e-4 * si * u.force) << u.units;
+  }
+}
