@@ -491,7 +491,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   double *n = out.n;
   for (int k = 0; k < 3; k++) n[k] = del[k] * rinv;
   const double gap = r - (ri + rj);
-  const bool contact = gap < 0.0;
+  const bool contact = gap <= 0.0;    // MODEL 1: h <= 0 is a contact
 
   // bridge life cycle (MODEL 2.3): forms at h <= D_c, ruptures once h > D_r
 
@@ -747,14 +747,15 @@ void PairWetgran::compute(int eflag, int vflag)
    the analysis computes
 ------------------------------------------------------------------------- */
 
-void PairWetgran::pair_forces(int i, int j, PairForces &out)
+bool PairWetgran::pair_forces(int i, int j, PairForces &out)
 {
-  std::vector<double> hist(std::max(1, layout.total()), 0.0);
-  if (fix_history && layout.total() > 0) {
+  std::vector<double> &hist = history_buffer;
+  hist.assign(std::max(1, layout.total()), 0.0);
+  bool found = !fix_history || layout.total() == 0;
+  if (!found) {
     // the pair is stored once: under i, or under the owned copy of j (partners are
     // matched by atom ID, since the other one may be a periodic image)
     const tagint *tag = atom->tag;
-    bool found = false;
     for (int pass = 0; pass < 2 && !found; pass++) {
       const int a = pass == 0 ? i : (atom->map_style != Atom::MAP_NONE ? atom->map(tag[j]) : -1);
       const tagint partner = pass == 0 ? tag[j] : tag[i];
@@ -775,6 +776,7 @@ void PairWetgran::pair_forces(int i, int j, PairForces &out)
   out = PairForces();
   const PairParams &p = params[atom->type[i] * (atom->ntypes + 1) + atom->type[j]];
   (this->*single_kernel)(i, j, p, hist.data(), out);
+  return found;
 }
 
 /* ----------------------------------------------------------------------

@@ -90,8 +90,9 @@ class PairWetgran : public Pair {
   double memory_usage() override;
 
   // What the pair (i, j) exerts now (i owned, j owned or ghost), from the stored history;
-  // n points from i to j, forces and moments are those on j.
-  void pair_forces(int i, int j, Wetgran::PairForces &out);
+  // n points from i to j, forces and moments are those on j. Returns false when the pair
+  // has history but this rank's neighbor list does not hold the pair (then none is used).
+  bool pair_forces(int i, int j, Wetgran::PairForces &out);
   Wetgran::GrainArrays grain_arrays() const;
   // the constants of a type pair (valid after init)
   const Wetgran::PairParams &pair_params(int itype, int jtype) const
@@ -150,7 +151,8 @@ class PairWetgran : public Pair {
 
   class FixWetgranHistory *fix_history;
   const double *cell_strain_rate;    // (dL/dt)/L of fix wetgran/cell per axis, or null
-  int neighprev;    // single(): where the last partner was found
+  int neighprev;                      // pair_forces(): where the last partner was found
+  std::vector<double> history_buffer;    // pair_forces(): the history of one pair
 };
 
 }    // namespace LAMMPS_NS
