@@ -6,7 +6,7 @@
      initial_integrate: dL/dt += dt/2 d2L/dt2(n); L += dt dL/dt; grains follow affinely
      final_integrate:   sigma(n+1) from compute pressure; dL/dt += dt/2 d2L/dt2(n+1)
    Grain velocities are velocities relative to the affine motion of the cell; pair
-   wetgran adds the affine relative velocity (dL/dt)/L (x_i - x_j) of each pair, so the
+   wetgran adds the affine relative velocity (dL/dt)/L (x_j - x_i) of each pair, so the
    contact damping also dissipates oscillations of the cell.
 ------------------------------------------------------------------------- */
 
@@ -120,7 +120,6 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
     if (mode[a] == STRESS) box_change |= (BOX_CHANGE_X << a);
   }
   no_change_box = 1;
-  time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
   size_vector = NVECTOR;
@@ -135,7 +134,7 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
   // stress as compute pressure sees it: kinetic part + all virials
   id_temp = std::string(id) + "_temp";
   modify->add_compute(fmt::format("{} {} temp", id_temp, group->names[igroup]));
-  id_press = std::string(id) + "_press";
+  id_press = own_press = std::string(id) + "_press";
   modify->add_compute(fmt::format("{} all pressure {}", id_press, id_temp));
 }
 
@@ -145,7 +144,7 @@ FixWetgranCell::~FixWetgranCell()
 {
   if (copymode) return;
   if (modify->get_compute_by_id(id_temp)) modify->delete_compute(id_temp);
-  if (modify->get_compute_by_id(id_press)) modify->delete_compute(id_press);
+  if (modify->get_compute_by_id(own_press)) modify->delete_compute(own_press);
 }
 
 /* ---------------------------------------------------------------------- */

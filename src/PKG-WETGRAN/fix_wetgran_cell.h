@@ -58,7 +58,8 @@ class FixWetgranCell : public Fix {
   double strain_rate[3];   // (dL_a/dt)/L_a, the affine velocity gradient (read by pair wetgran)
   double grain_mass, grain_diameter;    // means over the group (inertial number)
 
-  std::string id_temp, id_press;
+  std::string id_temp, id_press;    // computes in use (fix_modify press may replace id_press)
+  std::string own_press;            // the pressure compute this fix created
   class Compute *temperature, *pressure;
 
   void update_targets();
