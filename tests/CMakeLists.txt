@@ -41,7 +41,7 @@ if(LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/lmp)
 endif()
 file(GLOB WETGRAN_EXAMPLE_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/examples/*)
 foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
-  if(EXISTS ${_dir}/regression.yaml)
+  if(EXISTS ${_dir}/regression.json)
     get_filename_component(_name ${_dir} NAME)
     add_test(NAME example.${_name}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_examples.py
