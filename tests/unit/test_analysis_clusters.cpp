@@ -75,14 +75,8 @@ TEST(Clusters, PlanarRingAndGroup)
 {
   // 12 grains on a circle: one cluster; the group without grain 7 breaks the ring into a
   // chain, still one cluster; without grains 4 and 10 two clusters of 5
-  const int n = 12;
-  const double radius = D * (1 - 1e-4) / (2 * std::sin(PI / n));
   const double box[3] = {20 * D, 20 * D, 20 * D};
-  std::vector<Grain> grains;
-  for (int k = 0; k < n; k++) {
-    const double a = 2 * PI * k / n;
-    grains.push_back({10 * D + radius * std::cos(a), 10 * D + radius * std::sin(a), 10 * D, D});
-  }
+  const std::vector<Grain> grains = ring(12);
   Sim s;
   build(s, grains, box, analysis_coeff(), "on",
         "group cut1 id != 7\ngroup cut2 id 1:3 5:9 11:12\ncompute all all wetgran/clusters\n"

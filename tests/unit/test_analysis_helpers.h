@@ -57,6 +57,19 @@ inline void build(Sim &s, const std::vector<Grain> &grains, const double box[3],
   s.cmd("run 0 post no");
 }
 
+// n grains of diameter D on a circle in the plane z = 10 D of a 20 D box, neighbours
+// overlapping by 1e-4 D
+inline std::vector<Grain> ring(int n)
+{
+  const double radius = D * (1 - 1e-4) / (2 * std::sin(PI / n));
+  std::vector<Grain> grains;
+  for (int k = 0; k < n; k++) {
+    const double a = 2 * PI * k / n;
+    grains.push_back({10 * D + radius * std::cos(a), 10 * D + radius * std::sin(a), 10 * D, D});
+  }
+  return grains;
+}
+
 inline LAMMPS_NS::Compute *compute(Sim &s, const std::string &id)
 {
   return s.lmp->modify->get_compute_by_id(id);

@@ -125,14 +125,8 @@ TEST(Stress, SplitsAddUpToComputePressure)
 TEST(Stress, FabricOfARing)
 {
   // 12 grains on a circle in the xy plane, neighbours overlapping by 1e-4 d
-  const int n = 12;
-  const double radius = D * (1 - 1e-4) / (2 * std::sin(PI / n));
   const double box[3] = {20 * D, 20 * D, 20 * D};
-  std::vector<Grain> grains;
-  for (int k = 0; k < n; k++) {
-    const double a = 2 * PI * k / n;
-    grains.push_back({10 * D + radius * std::cos(a), 10 * D + radius * std::sin(a), 10 * D, D});
-  }
+  const std::vector<Grain> grains = ring(12);
   Sim s;
   build(s, grains, box, analysis_coeff(), "on", "compute st all wetgran/stress");
   const auto v = global_vector(s, "st");

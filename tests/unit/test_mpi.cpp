@@ -27,6 +27,16 @@ MPI_Comm self_comm()
   return one;
 }
 
+// the wet gas on both ranks against the same run on each rank alone
+double two_ranks_against_one(const std::string &newton, const std::string &extra = "")
+{
+  const auto two = run_gas(MPI_COMM_WORLD, newton, 3000, extra);
+  MPI_Comm one = self_comm();
+  const auto single = run_gas(one, newton, 3000, extra);
+  MPI_Comm_free(&one);
+  return state_difference(two, single);
+}
+
 }    // namespace
 
 TEST(Mpi, TwoRanksMatchOneRank)
@@ -34,32 +44,17 @@ TEST(Mpi, TwoRanksMatchOneRank)
   int nprocs = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   ASSERT_EQ(nprocs, 2) << "run under mpirun -np 2";
-  for (const std::string newton : {"on", "off"}) {
-    const auto two = run_gas(MPI_COMM_WORLD, newton, 3000);
-    MPI_Comm one = self_comm();
-    const auto single = run_gas(one, newton, 3000);
-    MPI_Comm_free(&one);
-    EXPECT_LT(state_difference(two, single), 1e-9) << "newton " << newton;
-  }
+  for (const std::string newton : {"on", "off"})
+    EXPECT_LT(two_ranks_against_one(newton), 1e-9) << "newton " << newton;
 }
 
 TEST(Mpi, HistoryMigratesBetweenRanks)
 {
   // grains drift through the processor boundary while bridged and sliding
-  const std::string drift = "velocity all set 1.5 0 0 sum yes units box";
-  const auto two = run_gas(MPI_COMM_WORLD, "on", 3000, drift);
-  MPI_Comm one = self_comm();
-  const auto single = run_gas(one, "on", 3000, drift);
-  MPI_Comm_free(&one);
-  EXPECT_LT(state_difference(two, single), 1e-9);
+  EXPECT_LT(two_ranks_against_one("on", "velocity all set 1.5 0 0 sum yes units box"), 1e-9);
 }
 
 TEST(Mpi, CellCompressionTwoRanksMatchOneRank)
 {
-  const std::string cell = "fix cell all wetgran/cell iso 2e4";
-  const auto two = run_gas(MPI_COMM_WORLD, "on", 3000, cell);
-  MPI_Comm one = self_comm();
-  const auto single = run_gas(one, "on", 3000, cell);
-  MPI_Comm_free(&one);
-  EXPECT_LT(state_difference(two, single), 1e-9);
+  EXPECT_LT(two_ranks_against_one("on", "fix cell all wetgran/cell iso 2e4"), 1e-9);
 }
