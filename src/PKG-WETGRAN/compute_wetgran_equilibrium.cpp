@@ -25,7 +25,6 @@
 using namespace LAMMPS_NS;
 
 static constexpr int NVALUES = 6;    // 4 ratios, satisfied flag, F_1
-static constexpr double PI = 3.14159265358979323846;    // pi
 
 /* ---------------------------------------------------------------------- */
 
@@ -133,7 +132,7 @@ void ComputeWetgranEquilibrium::init()
       for (int i = 1; i <= atom->ntypes && f0 == 0.0; i++)
         for (int j = i; j <= atom->ntypes && f0 == 0.0; j++) {
           const auto &b = pair->pair_params(i, j).bridge;
-          if (b.wet) f0 = PI * diameter * b.gamma * b.cos_theta;
+          if (b.wet) f0 = Wetgran::PI * diameter * b.gamma * b.cos_theta;
         }
     }
   }

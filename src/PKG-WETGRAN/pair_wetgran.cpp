@@ -6,7 +6,6 @@
 #include "pair_wetgran.h"
 
 #include "atom.h"
-#include "lmptype.h"
 #include "comm.h"
 #include "error.h"
 #include "fix.h"

@@ -55,7 +55,6 @@ namespace Wetgran {
     }
 
     int total() const { return size; }
-    const std::vector<HistorySlot> &list() const { return slots; }
 
     // value m of the history seen from j, given the value seen from i
     double swapped(int m, double value) const { return parity[m] * value; }
