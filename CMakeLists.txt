@@ -29,6 +29,14 @@ file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lammps_version REGEX "LAMMPS_VERS
 string(REGEX REPLACE ".*\"(.*)\".*" "\\1" LAMMPS_VERSION_STRING "${_lammps_version}")
 message(STATUS "WETGRAN against LAMMPS ${LAMMPS_VERSION_STRING} in ${LAMMPS_SOURCE_DIR}")
 
+# Pair::atom2cut()/radii2cut() (neighbor multi with collection/interval) were removed after
+# 22Jul2025; pair wetgran overrides them where they exist
+file(STRINGS "${LAMMPS_SOURCE_DIR}/pair.h" _lammps_radii2cut REGEX "radii2cut")
+set(WETGRAN_DEFINITIONS "")
+if(_lammps_radii2cut)
+  list(APPEND WETGRAN_DEFINITIONS WETGRAN_PAIR_HAS_RADII2CUT)
+endif()
+
 set(MPI_CXX_SKIP_MPICXX TRUE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 
@@ -52,7 +60,7 @@ file(COPY_FILE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp
 add_library(wetgranplugin MODULE ${WETGRAN_SOURCES} ${WETGRAN_PACKAGE_DIR}/plugin/wetgranplugin.cpp)
 target_include_directories(wetgranplugin PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRAN_GENERATED_DIR}
   ${LAMMPS_SOURCE_DIR})
-target_compile_definitions(wetgranplugin PRIVATE LAMMPS_SMALLBIG)
+target_compile_definitions(wetgranplugin PRIVATE LAMMPS_SMALLBIG ${WETGRAN_DEFINITIONS})
 target_link_libraries(wetgranplugin PRIVATE MPI::MPI_CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(wetgranplugin PRIVATE Eigen3::Eigen)

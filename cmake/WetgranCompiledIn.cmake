@@ -11,6 +11,7 @@ add_subdirectory(${_lammps_cmake_dir} ${CMAKE_BINARY_DIR}/lammps)
 RegisterStyles(${WETGRAN_PACKAGE_DIR})
 RegisterPackages(${WETGRAN_PACKAGE_DIR})
 target_sources(lammps PRIVATE ${WETGRAN_SOURCES})
+target_compile_definitions(lammps PRIVATE ${WETGRAN_DEFINITIONS})
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 # the package headers name the style headers as <package folder>/<file>
 target_include_directories(lammps PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRAN_PACKAGE_DIR}/..)

@@ -18,7 +18,7 @@ file(GLOB WETGRAN_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/
 add_executable(wetgran_unit_tests unit/main.cpp unit/wetgran_fixture.cpp ${WETGRAN_UNIT_TESTS})
 target_include_directories(wetgran_unit_tests PRIVATE ${LAMMPS_SOURCE_DIR} ${WETGRAN_PACKAGE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-target_compile_definitions(wetgran_unit_tests PRIVATE LAMMPS_SMALLBIG
+target_compile_definitions(wetgran_unit_tests PRIVATE LAMMPS_SMALLBIG ${WETGRAN_DEFINITIONS}
   WETGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(wetgran_unit_tests PRIVATE lammps GTest::gtest MPI::MPI_CXX)
 

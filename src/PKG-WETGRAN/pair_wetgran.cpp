@@ -32,15 +32,24 @@ static constexpr int RADIUS_SAMPLES = 9;    // radii sampled per type when bound
 
 static constexpr double NO_RADIUS = std::numeric_limits<double>::max();    // no grain of a type
 
+// time step check (doc/pair_wetgran.rst, "Time step"): the Hertz stiffness is taken at this
+// overlap/d_ij by default; a warning above this fraction of the critical step, an error above
+static constexpr double CHECK_OVERLAP = 0.01;
+static constexpr double DT_WARN_FRACTION = 1.0;
+static constexpr double DT_ERROR_FRACTION = 3.0;
+// moment of inertia of a solid sphere, I = INERTIA_FACTOR m R^2 (MODEL 1)
+static constexpr double INERTIA_FACTOR = 0.4;
+
 static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX_ID) + "_DUMMY";
 
 /* ---------------------------------------------------------------------- */
 
 PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
-    surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
+    check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
-    rpr_on(false), damping_on(false), smallest_radius(0.0), fix_history(nullptr),
+    rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
+    smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
     cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
@@ -98,27 +107,41 @@ void PairWetgran::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style wetgran [cutoff <distance>]
+   pair_style wetgran [cutoff <distance>] [dtcheck <overlap/d> | dtcheck no]
 ------------------------------------------------------------------------- */
 
 void PairWetgran::settings(int narg, char **arg)
 {
   cutoff_user = 0.0;
+  check_overlap = CHECK_OVERLAP;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wetgran " + key, error);
+    const std::string value = arg[iarg + 1];
     if (key == "cutoff") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wetgran cutoff", error);
-      if (!utils::is_double(arg[iarg + 1]))
-        error->all(FLERR, "Pair style wetgran: 'cutoff' expects a number, got '{}'",
-                   arg[iarg + 1]);
-      cutoff_user = std::stod(arg[iarg + 1]);
+      if (!utils::is_double(value))
+        error->all(FLERR, "Pair style wetgran: 'cutoff' expects a number, got '{}'", value);
+      cutoff_user = std::stod(value);
       if (cutoff_user <= 0.0)
         error->all(FLERR, "Pair style wetgran: 'cutoff' must be > 0, got {}", cutoff_user);
-      iarg += 2;
+    } else if (key == "dtcheck") {
+      if (value == "no") {
+        check_overlap = 0.0;
+      } else {
+        if (!utils::is_double(value))
+          error->all(FLERR, "Pair style wetgran: 'dtcheck' expects an overlap/d or 'no', got '{}'",
+                     value);
+        check_overlap = std::stod(value);
+        if (check_overlap <= 0.0 || check_overlap >= 1.0)
+          error->all(FLERR, "Pair style wetgran: 'dtcheck' overlap/d must be in (0, 1), got {}",
+                     check_overlap);
+      }
     } else {
-      error->all(FLERR, "Pair style wetgran: unknown keyword '{}' (expected cutoff)", key);
+      error->all(FLERR, "Pair style wetgran: unknown keyword '{}' (expected cutoff or dtcheck)",
+                 key);
     }
+    iarg += 2;
   }
 }
 
@@ -234,6 +257,12 @@ void PairWetgran::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR,
                "Pair wetgran requires ghost atoms to store velocities: use 'comm_modify vel yes'");
+  // no energy is tallied, and the history (bridges, springs) advances with every force
+  // evaluation: an energy minimisation would stop at once or follow a path-dependent law
+  if (update->whichflag == 2)
+    error->all(FLERR,
+               "Pair wetgran does not support minimize: it has no energy and its history "
+               "advances with time; relax with run and damping (fix viscous) instead");
 
   // one normal law and one capillary law for all type pairs: they select the kernel
 
@@ -272,7 +301,7 @@ void PairWetgran::init_style()
         if (c.scaled_volume && c.scaled_rmin == 0.0) scaled_default = true;
       }
       friction_on = friction_on || c.friction;
-      damping_on = damping_on || damping_ratio[i][j] > 0.0;
+      damping_on = damping_on || c.damped;
       rpr_on = rpr_on || c.rpr();
     }
   }
@@ -280,18 +309,12 @@ void PairWetgran::init_style()
 
   const bool wet = capillary_law != CapillaryLaw::NONE;
   layout.build(wet, damping_on, friction_on, normal_law == NormalLaw::HERTZ, rpr_on);
-  if (!restart_layout.empty() && restart_layout != layout.signature())
-    error->all(FLERR,
-               "Pair wetgran: the restart file holds pair history '{}' but the current "
-               "coefficients need '{}'",
-               restart_layout, layout.signature());
-  restart_layout.clear();    // checked once, at the first run after read_restart
 
   update_radius_range();
   if (scaled_default && smallest_radius <= 0.0)
     error->all(FLERR,
-               "Pair wetgran: 'capillary ... scaled' takes R_min from the grains, but there "
-               "are none; give 'scaled <R_min>'");
+               "Pair wetgran: 'capillary ... scaled' takes R_min from the grains present and "
+               "those fix pour or fix deposit insert, but there are none; give 'scaled <R_min>'");
 
   // Bridges act beyond contact: they need every pair within the type cutoff, i.e. a list
   // without REQ_SIZE (LAMMPS-INTERNALS 1). Dry contacts use the cheaper size list.
@@ -302,25 +325,7 @@ void PairWetgran::init_style()
   if (history) flags |= NeighConst::REQ_HISTORY;
   neighbor->add_request(this, flags);
 
-  // the history fix replaces the placeholder, keeping its place in the fix list; a
-  // layout change between runs (mechanisms switched on or off) starts a new history
-
-  if (history) {
-    const auto cmd =
-        fmt::format("{} all NEIGH_HISTORY/WETGRAN {}", HISTORY_FIX_ID, layout.total());
-    if (!fix_history) {
-      fix_history =
-          dynamic_cast<FixWetgranHistory *>(modify->replace_fix(HISTORY_DUMMY_ID, cmd, 1));
-    } else if (history_signature != layout.signature()) {
-      fix_history = dynamic_cast<FixWetgranHistory *>(modify->replace_fix(HISTORY_FIX_ID, cmd, 1));
-    }
-    if (!fix_history) error->all(FLERR, "Pair wetgran: could not create fix {}", HISTORY_FIX_ID);
-    fix_history->pair = this;
-  } else if (fix_history) {
-    modify->replace_fix(HISTORY_FIX_ID, HISTORY_DUMMY_ID + " all DUMMY", 1);
-    fix_history = nullptr;
-  }
-  history_signature = layout.signature();
+  update_history_fix();
 
   // grain velocities are relative to the affine motion of a wetgran/cell: contacts see
   // the affine relative velocity too
@@ -337,6 +342,56 @@ void PairWetgran::init_style()
 }
 
 /* ----------------------------------------------------------------------
+   The history fix keeps a stable ID (restart files find it by its ID) and
+   the place of the placeholder in the fix list (before fix pour/deposit).
+   When the enabled mechanisms change between runs, or differ from those of
+   a restart file, its values are laid out anew: the slots of mechanisms
+   that stay on keep their values, those of mechanisms switched on start
+   at zero (HistoryLayout::source_of).
+------------------------------------------------------------------------- */
+
+void PairWetgran::update_history_fix()
+{
+  if (fix_history && modify->get_fix_by_id(HISTORY_FIX_ID) != fix_history)
+    error->all(FLERR,
+               "Pair wetgran: fix {} was deleted; it holds the bridges and springs of pair "
+               "wetgran and must not be unfixed (give pair_style wetgran again to start "
+               "without history)",
+               HISTORY_FIX_ID);
+  const bool history = layout.total() > 0;
+  const std::string wanted = layout.signature();
+
+  if (history && !fix_history) {
+    // the history of a restart file is restored into a fix of its own layout
+    std::string stored = restart_layout;
+    int nstored = 0;
+    for (const auto &slot : HistoryLayout::parse(stored)) nstored += slot.size;
+    if (nstored == 0) {
+      stored = wanted;
+      nstored = layout.total();
+    }
+    const auto cmd = fmt::format("{} all NEIGH_HISTORY/WETGRAN {}", HISTORY_FIX_ID, nstored);
+    fix_history = dynamic_cast<FixWetgranHistory *>(modify->replace_fix(HISTORY_DUMMY_ID, cmd, 1));
+    if (!fix_history) error->all(FLERR, "Pair wetgran: could not create fix {}", HISTORY_FIX_ID);
+    fix_history->pair = this;
+    history_signature = stored;
+    stored_rates_valid = stored == restart_layout;
+  }
+  if (history && history_signature != wanted) {
+    const std::vector<int> source = layout.source_of(HistoryLayout::parse(history_signature));
+    fix_history->relayout(layout.total(), source);
+    if (layout.gap_rate != HistoryLayout::ABSENT && source[layout.gap_rate] == HistoryLayout::ABSENT)
+      stored_rates_valid = false;
+  }
+  if (!history && fix_history) {
+    modify->replace_fix(HISTORY_FIX_ID, HISTORY_DUMMY_ID + " all DUMMY", 1);
+    fix_history = nullptr;
+  }
+  history_signature = history ? wanted : "none";
+  restart_layout.clear();    // used once, at the first run after read_restart
+}
+
+/* ----------------------------------------------------------------------
    radius range of each type, including grains fix pour/deposit will insert
 ------------------------------------------------------------------------- */
 
@@ -344,7 +399,11 @@ void PairWetgran::update_radius_range()
 {
   const int ntypes = atom->ntypes;
   std::vector<double> lo(ntypes + 1, NO_RADIUS), hi(ntypes + 1, 0.0);
-  for (const auto &ifix : modify->get_fix_by_style("^(pour|deposit)")) {
+  // fix pour and fix deposit report the largest radius they insert per type (utils::strmatch
+  // has no alternation: one pattern each)
+  std::vector<Fix *> inserting = modify->get_fix_by_style("^pour");
+  for (auto *ifix : modify->get_fix_by_style("^deposit")) inserting.push_back(ifix);
+  for (auto *ifix : inserting) {
     for (int t = 1; t <= ntypes; t++) {
       int itype = t;
       auto *rad = static_cast<double *>(ifix->extract("radius", itype));
@@ -372,7 +431,7 @@ void PairWetgran::update_radius_range()
    that bridges can form (D_c <= D_r) for every pair of radii
 ------------------------------------------------------------------------- */
 
-double PairWetgran::bridge_range(int i, int j) const
+double PairWetgran::bridge_range(int i, int j)
 {
   const Bridge &b = params[i * (atom->ntypes + 1) + j].bridge;
   double range = 0.0;
@@ -387,6 +446,15 @@ double PairWetgran::bridge_range(int i, int j) const
                    "Pair wetgran: types {} {}: creation distance {} exceeds the rupture "
                    "distance {} of grains of radii {} and {}",
                    i, j, b.creation, dr, ri, rj);
+      // a pendular bridge is small against the grains; a longer one is outside the model
+      if (dr > std::min(ri, rj) && !warned_long_bridge) {
+        warned_long_bridge = true;
+        if (comm->me == 0)
+          error->warning(FLERR,
+                         "Pair wetgran: types {} {}: rupture distance {} exceeds the radius {} "
+                         "of the smaller grain; is the meniscus volume {} meant?",
+                         i, j, dr, std::min(ri, rj), meniscus_volume(b, ri, rj));
+      }
       range = std::max(range, ri + rj + dr);
     }
   }
@@ -424,13 +492,18 @@ double PairWetgran::init_one(int i, int j)
   if (damping_ratio[i][j] < 0.0 || damping_ratio[i][j] >= 1.0)
     error->all(FLERR, "Pair wetgran: types {} {}: damping {} must be in [0, 1)", i, j,
                damping_ratio[i][j]);
+  if (!c.damped && damping_ratio[i][j] != 0.0)
+    error->all(FLERR,
+               "Pair wetgran: types {} {}: damping is 'none' (no damping history), but fix adapt "
+               "set it to {}; give 'damping 0' to start undamped and adapt it",
+               i, j, damping_ratio[i][j]);
   if (friction_coeff[i][j] < 0.0)
     error->all(FLERR, "Pair wetgran: types {} {}: friction coefficient {} must be >= 0", i, j,
                friction_coeff[i][j]);
   if (surface_tension[i][j] < 0.0)
     error->all(FLERR, "Pair wetgran: types {} {}: surface tension {} must be >= 0", i, j,
                surface_tension[i][j]);
-  p.damping = damping_ratio[i][j];
+  p.damping = c.damped ? damping_ratio[i][j] : 0.0;
   p.mu = c.friction ? friction_coeff[i][j] : 0.0;
   if (c.rolling) {
     p.mu_roll = c.mu_roll;
@@ -485,12 +558,13 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
   const double ri = g.radius[i], rj = g.radius[j];
+  if (rsq == 0.0) coincident_centres(i, j);
   const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
   double *n = out.n;
   for (int k = 0; k < 3; k++) n[k] = del[k] * rinv;
   const double gap = r - (ri + rj);
-  const bool contact = gap <= 0.0;    // MODEL 1: h <= 0 is a contact
+  const bool contact = in_contact(gap);
 
   // bridge life cycle (MODEL 2.3): forms at h <= D_c, ruptures once h > D_r
 
@@ -538,7 +612,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
       double gap_rate = dot3(vrel, n);
       if (advance)
         hist[layout.gap_rate] = gap_rate;
-      else if (previous_overlap > 0.0)
+      else if (reuse_rates && previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
       const double mi = g.rmass[i], mj = g.rmass[j];
       out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
@@ -574,8 +648,12 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
         }
       }
       // velocity of i's contact point relative to j's (MODEL 2.4):
-      // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms to the contact point
-      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+      // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
+      // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
+      const double li = std::min(std::fabs(rsq + ri * ri - rj * rj) * 0.5 * rinv, ri);
+      const double lj = std::min(std::fabs(rsq + rj * rj - ri * ri) * 0.5 * rinv, rj);
+      out.arm_i = li;
+      out.arm_j = lj;
       const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
                            li * wi[2] + lj * wj[2]};
       double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
@@ -684,24 +762,24 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
       if (history) touch[jj] = 1;
 
       // force on j: F = F_N n + F_T; moment on j: l_j F_T x n + Gamma, on i: l_i F_T x n - Gamma,
-      // with the lever arms l = R - overlap/2 to the contact point
+      // with the lever arms l from the centres to the contact plane
       const double *n = out.n;
       double fj[3], lever[3] = {0.0, 0.0, 0.0};
       for (int k = 0; k < 3; k++) fj[k] = out.fn * n[k] + out.ft[k];
+      if (!std::isfinite(fj[0] + fj[1] + fj[2])) non_finite_force(i, j, out);
       if constexpr (FRICTION) {
         lever[0] = out.ft[1] * n[2] - out.ft[2] * n[1];
         lever[1] = out.ft[2] * n[0] - out.ft[0] * n[2];
         lever[2] = out.ft[0] * n[1] - out.ft[1] * n[0];
       }
-      const double li = radi - 0.5 * out.overlap, lj = radius[j] - 0.5 * out.overlap;
       for (int k = 0; k < 3; k++) {
         f[i][k] -= fj[k];
-        torque[i][k] += li * lever[k] - out.moment[k];
+        torque[i][k] += out.arm_i * lever[k] - out.moment[k];
       }
       if (newton_pair || j < nlocal) {
         for (int k = 0; k < 3; k++) {
           f[j][k] += fj[k];
-          torque[j][k] += lj * lever[k] + out.moment[k];
+          torque[j][k] += out.arm_j * lever[k] + out.moment[k];
         }
       }
       // ev_tally_xyz() takes the force on i and x_i - x_j
@@ -736,8 +814,150 @@ GrainArrays PairWetgran::grain_arrays() const
 void PairWetgran::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // Evaluations that do not advance the history (the setup of a run, the analysis computes,
+  // single()) reuse the dh/dt of the last step, unless velocities were set anew since
+  if (update->setupflag)
+    reuse_rates = stored_rates_valid && fix_history && fix_history->velocities_unchanged();
   (this->*compute_kernel)(eflag, vflag);
-  if (fix_history && update->setupflag == 0) fix_history->history_advanced();
+  if (fix_history && update->setupflag == 0) {
+    fix_history->history_advanced();
+    stored_rates_valid = reuse_rates = true;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   errors the kernel raises on one pair (out of line: never taken in a sane run)
+------------------------------------------------------------------------- */
+
+void PairWetgran::coincident_centres(int i, int j) const
+{
+  error->one(FLERR, "Pair wetgran: atoms {} and {} are at the same position at step {}",
+             atom->tag[i], atom->tag[j], update->ntimestep);
+}
+
+void PairWetgran::non_finite_force(int i, int j, const PairForces &out) const
+{
+  error->one(FLERR,
+             "Pair wetgran: non-finite force between atoms {} and {} at step {} (overlap {}, "
+             "normal force {}); the time step is likely too large for the contact stiffness",
+             atom->tag[i], atom->tag[j], update->ntimestep, out.overlap, out.fn);
+}
+
+/* ----------------------------------------------------------------------
+   at the start of each run: the time step against the critical step of the
+   stiffest contact (doc/pair_wetgran.rst, "Time step")
+------------------------------------------------------------------------- */
+
+void PairWetgran::setup()
+{
+  // run 0 takes no step
+  if (check_overlap > 0.0 && update->nsteps > 0) check_time_step();
+}
+
+void PairWetgran::check_time_step()
+{
+  // lightest grain and smallest radius of each type present
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(2 * (ntypes + 1), NO_RADIUS), lightest(2 * (ntypes + 1));
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    local[2 * t] = std::min(local[2 * t], atom->rmass[i]);
+    local[2 * t + 1] = std::min(local[2 * t + 1], atom->radius[i]);
+  }
+  MPI_Allreduce(local.data(), lightest.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
+
+  // Velocity Verlet is stable for an oscillator of angular frequency w while dt < 2/w, with
+  // viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
+  // masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
+  // K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j).
+  double critical = std::numeric_limits<double>::max();
+  int ci = 0, cj = 0;
+  const int nt = ntypes + 1;
+  for (int i = 1; i <= ntypes; i++) {
+    for (int j = i; j <= ntypes; j++) {
+      const double mi = lightest[2 * i], mj = lightest[2 * j];
+      if (mi == NO_RADIUS || mj == NO_RADIUS) continue;
+      const double ri = lightest[2 * i + 1], rj = lightest[2 * j + 1];
+      const PairParams &p = params[i * nt + j];
+      const double dij = 4.0 * ri * rj / (ri + rj);
+      const double meff = mi * mj / (mi + mj);
+      const double kn = normal_law == NormalLaw::HERTZ
+          ? hertz_normal(p.hertz, dij, check_overlap * dij).stiffness
+          : p.kn;
+      const double zeta = p.damping;
+      double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+      const double ii = INERTIA_FACTOR * mi * ri * ri, ij = INERTIA_FACTOR * mj * rj * rj;
+      if (friction_on) {
+        const double kt = normal_law == NormalLaw::HERTZ ? p.kt_ratio * kn : p.kt;
+        const double inverse_mass = 1.0 / meff + ri * ri / ii + rj * rj / ij;
+        dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
+      }
+      const double k_rotation = std::max(p.k_roll, p.k_pivot);
+      if (k_rotation > 0.0)
+        dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
+      if (dt < critical) {
+        critical = dt;
+        ci = i;
+        cj = j;
+      }
+    }
+  }
+  if (ci == 0) return;    // no grains yet (fix pour)
+
+  const double ratio = update->dt / critical;
+  if (comm->me == 0 && critical != critical_dt_reported)
+    utils::logmesg(lmp,
+                   "Pair wetgran: critical time step {:.6g} (types {} {}, Hertz stiffness at "
+                   "overlap/d {}); dt is {:.3g} of it\n",
+                   critical, ci, cj, check_overlap, ratio);
+  critical_dt_reported = critical;
+  if (ratio > DT_ERROR_FRACTION)
+    error->all(FLERR,
+               "Pair wetgran: time step {} is {:.3g} times the critical step {:.6g} of the "
+               "stiffest contact (types {} {}): the run would be unstable; reduce dt or the "
+               "stiffness (check with pair_style wetgran dtcheck)",
+               update->dt, ratio, critical, ci, cj);
+  if (ratio > DT_WARN_FRACTION && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair wetgran: time step {} exceeds the critical step {:.6g} of the stiffest "
+                   "contact (types {} {}) at overlap/d {}; the run is unstable unless overlaps "
+                   "stay smaller",
+                   update->dt, critical, ci, cj, check_overlap);
+}
+
+#ifdef WETGRAN_PAIR_HAS_RADII2CUT
+/* ----------------------------------------------------------------------
+   cutoffs of neighbor multi with collection/interval: the largest range of
+   a pair of grains, contact plus the longest bridge
+------------------------------------------------------------------------- */
+
+double PairWetgran::atom2cut(int i)
+{
+  const double r = atom->radius[i];
+  return 2.0 * r + rupture_range(r, r);
+}
+
+double PairWetgran::radii2cut(double r1, double r2)
+{
+  return r1 + r2 + rupture_range(r1, r2);
+}
+#endif
+
+/* ----------------------------------------------------------------------
+   longest rupture distance of grains of radii r1, r2 over the wet type pairs
+------------------------------------------------------------------------- */
+
+double PairWetgran::rupture_range(double r1, double r2) const
+{
+  double range = 0.0;
+  if (capillary_law == CapillaryLaw::NONE || r1 <= 0.0 || r2 <= 0.0) return range;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const Bridge &b = pair_params(i, j).bridge;
+      if (b.wet) range = std::max(range, rupture_distance(b, r1, r2, meniscus_volume(b, r1, r2)));
+    }
+  return range;
 }
 
 /* ----------------------------------------------------------------------
@@ -875,6 +1095,7 @@ void PairWetgran::read_restart(FILE *fp)
 void PairWetgran::write_restart_settings(FILE *fp)
 {
   fwrite(&cutoff_user, sizeof(double), 1, fp);
+  fwrite(&check_overlap, sizeof(double), 1, fp);
   const std::string signature = layout.signature();
   const int n = signature.size();
   fwrite(&n, sizeof(int), 1, fp);
@@ -888,9 +1109,11 @@ void PairWetgran::read_restart_settings(FILE *fp)
   int n = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &cutoff_user, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &check_overlap, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&cutoff_user, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&check_overlap, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
   restart_layout.assign(n, ' ');
   if (comm->me == 0 && n > 0)

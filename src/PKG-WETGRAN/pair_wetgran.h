@@ -61,6 +61,7 @@ namespace Wetgran {
     double fne = 0.0;     // elastic normal force F_Ne
     double fcap = 0.0;    // capillary force F_cap (<= 0)
     double overlap = 0.0;    // -h in contact, else 0
+    double arm_i = 0.0, arm_j = 0.0;    // lever arms of F_T: centres to the contact plane
     double n[3] = {0.0, 0.0, 0.0};         // unit vector from i to j
     double ft[3] = {0.0, 0.0, 0.0};        // tangential force on j
     double moment[3] = {0.0, 0.0, 0.0};    // rolling + pivoting moment on j
@@ -82,6 +83,11 @@ class PairWetgran : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   void transfer_history(double *, double *, int, int) override;
+  void setup() override;
+#ifdef WETGRAN_PAIR_HAS_RADII2CUT
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
+#endif
 
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -105,7 +111,12 @@ class PairWetgran : public Pair {
  protected:
   void allocate();
   void update_radius_range();
-  double bridge_range(int, int) const;
+  double bridge_range(int, int);
+  double rupture_range(double, double) const;
+  void update_history_fix();
+  void check_time_step();
+  [[noreturn]] void coincident_centres(int, int) const;
+  [[noreturn]] void non_finite_force(int, int, const Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void eval(int, int);
@@ -131,6 +142,8 @@ class PairWetgran : public Pair {
   SingleKernel single_kernel;
 
   double cutoff_user;    // pair_style cutoff, 0 = derived from radii and D_r
+  double check_overlap;    // overlap/d_ij at which the time step check takes the Hertz K_N
+  double critical_dt_reported;    // the last critical time step written to the log
 
   std::vector<Wetgran::Coeff> coeffs;        // [i*(ntypes+1)+j], as given by pair_coeff
   std::vector<Wetgran::PairParams> params;   // [i*(ntypes+1)+j], derived in init_one
@@ -144,10 +157,13 @@ class PairWetgran : public Pair {
   bool friction_on, rpr_on, damping_on;
   Wetgran::HistoryLayout layout;
   std::string restart_layout;       // history layout stored in the restart file, if any
-  std::string history_signature;    // layout of the history fix now in use
+  std::string history_signature;    // layout of the values the history fix holds
+  bool stored_rates_valid;    // the history holds the dh/dt of the last step of a run
+  bool reuse_rates;           // this setup reuses them (velocities unchanged since)
 
   std::vector<double> minrad, maxrad;    // radius range of each type
   double smallest_radius;                // over all grains (scaled meniscus volume)
+  bool warned_long_bridge;               // D_r > R was reported
 
   class FixWetgranHistory *fix_history;
   const double *cell_strain_rate;    // (dL/dt)/L of fix wetgran/cell per axis, or null

@@ -15,6 +15,9 @@ using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::Wetgran;
 using MathConst::DEG2RAD;
 
+// a contact angle below this many degrees, other than 0, was probably given in radians
+static constexpr double RADIAN_LIKE_DEGREES = 2.0;
+
 static constexpr const char *GROUPS[] = {"normal",   "damping",  "friction",
                                          "rolling",  "pivoting", "capillary"};
 
@@ -68,6 +71,11 @@ class Reader {
   bool next_is_number() const { return !done() && utils::is_double(words[pos]); }
   bool next_is(const std::string &key) const { return !done() && words[pos] == key; }
 
+  void warn(const std::string &msg) const
+  {
+    error->warning(FLERR, "Pair wetgran: {}: {}", where, msg);    // printed by rank 0 only
+  }
+
   [[noreturn]] void fail(const std::string &msg) const
   {
     error->all(FLERR, "Pair wetgran: {}: {}", where, msg);
@@ -118,6 +126,12 @@ void parse_normal(Reader &in, Coeff &c)
 
 void parse_damping(Reader &in, Coeff &c)
 {
+  c.damped = !in.next_is("none");
+  if (!c.damped) {
+    in.next_word("none");
+    c.damping = 0.0;
+    return;
+  }
   c.damping = in.number("damping", "zeta");
   if (c.damping < 0.0 || c.damping >= 1.0)
     in.fail(fmt::format("'damping' must be in [0, 1), got {}", c.damping));
@@ -203,6 +217,9 @@ void parse_capillary(Reader &in, Coeff &c)
         in.fail(fmt::format("'{} theta' must be in [0, 90) degrees, got {}", group, degrees));
       c.contact_angle = degrees * DEG2RAD;
       have_theta = true;
+      if (degrees > 0.0 && degrees < RADIAN_LIKE_DEGREES)
+        in.warn(fmt::format("'{} theta' is in degrees; {} looks like radians", group,
+                                      degrees));
     } else if (key == "volume") {
       c.volume = in.number(group, key);
       if (c.volume <= 0.0) in.fail(fmt::format("'{} volume' must be > 0, got {}", group, c.volume));
@@ -294,6 +311,7 @@ void Wetgran::pack(const Coeff &c, double *buf)
   buf[m++] = c.youngs_modulus;
   buf[m++] = c.poisson_ratio;
   buf[m++] = c.kn;
+  buf[m++] = c.damped ? 1.0 : 0.0;
   buf[m++] = c.damping;
   buf[m++] = c.friction ? 1.0 : 0.0;
   buf[m++] = c.mu;
@@ -324,6 +342,7 @@ Coeff Wetgran::unpack(const double *buf)
   c.youngs_modulus = buf[m++];
   c.poisson_ratio = buf[m++];
   c.kn = buf[m++];
+  c.damped = buf[m++] != 0.0;
   c.damping = buf[m++];
   c.friction = buf[m++] != 0.0;
   c.mu = buf[m++];

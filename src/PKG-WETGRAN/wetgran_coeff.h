@@ -3,7 +3,7 @@
    Interaction parameters of one type pair, and their keyword/value parser.
    The grammar (doc/pair_wetgran.rst):
      normal hertz E <E> nu <nu> | normal linear kn <K_N>
-     damping <zeta>
+     damping <zeta> | damping none
      friction <mu> [kt <K_T> | ktratio <K_T/K_N>]
      rolling <mu_R> k <K_R>
      pivoting <mu_P> k <K_P>
@@ -36,6 +36,7 @@ namespace Wetgran {
     double poisson_ratio = 0.0;     // nu
     double kn = 0.0;                // K_N of the linear law (force/distance)
 
+    bool damped = true;       // false: 'damping none', no damping and no dh/dt history
     double damping = 0.98;    // zeta, fraction of critical damping (MODEL 2.2)
 
     bool friction = false;
@@ -64,7 +65,7 @@ namespace Wetgran {
   };
 
   // number of doubles Coeff::pack() writes (restart files)
-  static constexpr int COEFF_PACKED_SIZE = 24;
+  static constexpr int COEFF_PACKED_SIZE = 25;
   void pack(const Coeff &c, double *buf);
   Coeff unpack(const double *buf);
 

@@ -33,6 +33,8 @@ namespace Wetgran {
     int rolling = ABSENT;         // rolling moment on j, 3 values
     int pivoting = ABSENT;        // pivoting moment on j along n, 1 value
 
+    // Which slots exist depends only on which mechanisms pair_coeff switched on (a group
+    // given or "none"), never on a parameter value fix adapt may change.
     // wet: capillary bridges; damped: normal damping (the setup of a run reuses the last
     // step's dh/dt, so that consecutive runs and restarts continue exactly); friction:
     // tangential spring; hertz: K_T depends on the overlap; rpr: rolling/pivoting springs
@@ -52,6 +54,38 @@ namespace Wetgran {
       parity.assign(size, 1.0);
       for (const auto &s : slots)
         for (int k = 0; k < s.size; k++) parity[s.offset + k] = s.parity;
+    }
+
+    // The layout a signature() describes (a history stored by an earlier run or a restart).
+    static std::vector<HistorySlot> parse(const std::string &signature)
+    {
+      std::vector<HistorySlot> out;
+      int offset = 0;
+      size_t pos = 0;
+      while (pos < signature.size()) {
+        const size_t end = signature.find(' ', pos);
+        const std::string item = signature.substr(pos, end == std::string::npos ? end : end - pos);
+        pos = end == std::string::npos ? signature.size() : end + 1;
+        const size_t colon = item.find(':');
+        if (colon == std::string::npos || item.size() < colon + 3) continue;    // "none"
+        const int n = std::stoi(item.substr(colon + 1));
+        out.push_back({item.substr(0, colon), offset, n, item.back() == '+' ? +1 : -1});
+        offset += n;
+      }
+      return out;
+    }
+
+    // For each value of this layout, the index of the same value in the layout `from`, or
+    // ABSENT: slots are matched by name and size, so the values of mechanisms that stay on
+    // carry over a change of the enabled mechanisms and those switched on start at zero.
+    std::vector<int> source_of(const std::vector<HistorySlot> &from) const
+    {
+      std::vector<int> source(size, ABSENT);
+      for (const auto &s : slots)
+        for (const auto &f : from)
+          if (f.name == s.name && f.size == s.size)
+            for (int k = 0; k < s.size; k++) source[s.offset + k] = f.offset + k;
+      return source;
     }
 
     int total() const { return size; }

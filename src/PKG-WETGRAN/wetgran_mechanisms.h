@@ -16,6 +16,10 @@ namespace Wetgran {
 
   static constexpr double LENGTH_TOLERANCE = 1e-15;    // relative, below which lengths are kept
 
+  // MODEL 1: a pair is in contact when its gap h <= 0 (the one definition the pair style and
+  // the analysis computes share)
+  inline bool in_contact(double gap) { return gap <= 0.0; }
+
   struct Elastic {
     double force;        // F_Ne
     double stiffness;    // K_N = dF_Ne/d|h|
