@@ -150,3 +150,59 @@ TEST(Errors, MissingPairCoeffForTypePair)
   });
   EXPECT_NE(msg.find("no pair_coeff for types 1 2"), std::string::npos) << msg;
 }
+
+TEST(Errors, CoincidentCentres)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -D, NORMAL);
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("atoms 1 and 2 are at the same position"), std::string::npos) << msg;
+}
+
+TEST(Errors, UnfixOfTheHistoryFix)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL + "friction 0.3");
+    s.cmd("run 0");
+    s.cmd("unfix WETGRAN_HISTORY");
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("fix WETGRAN_HISTORY was deleted"), std::string::npos) << msg;
+}
+
+TEST(Errors, Minimize)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL);
+    s.cmd("minimize 1e-8 1e-8 100 1000");
+  });
+  EXPECT_NE(msg.find("does not support minimize"), std::string::npos) << msg;
+}
+
+TEST(Errors, DampingNoneRaisedByFixAdapt)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL + "damping none");
+    s.cmd("fix nve all nve/sphere");
+    s.cmd("variable zeta equal 0.5");
+    s.cmd("fix a all adapt 1 pair wetgran damping * * v_zeta reset no");
+    s.cmd("run 2");
+  });
+  EXPECT_NE(msg.find("damping is 'none'"), std::string::npos) << msg;
+}
+
+TEST(Errors, BadTimeStepCheck)
+{
+  auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL);
+    s.cmd("pair_style wetgran dtcheck 2");
+  });
+  EXPECT_NE(msg.find("'dtcheck' overlap/d must be in (0, 1), got 2"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL);
+    s.cmd("pair_style wetgran dtcheck often");
+  });
+  EXPECT_NE(msg.find("'dtcheck' expects an overlap/d or 'no', got 'often'"), std::string::npos)
+      << msg;
+}

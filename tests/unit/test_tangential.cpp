@@ -192,3 +192,38 @@ TEST(Tangential, SpinAboutThePairAxisTurnsTheSpring)
   EXPECT_NEAR(ft[1], -ft0[2], 1e-4 * norm(ft0));
   EXPECT_NEAR(ft[2], ft0[1], 1e-4 * norm(ft0));
 }
+
+TEST(Tangential, LeverArmsStayWithinTheRadiiOnDeepOverlap)
+{
+  // radius ratio 10, the small grain overlapping the large one by more than its diameter:
+  // the torques of F_T are l (F_T x n) on both grains, with l the distance from each centre
+  // to the contact plane, |r^2 + R_i^2 - R_j^2| / (2 r), at most R_i (MODEL 2.4)
+  const double small = 0.1 * D, large = D;
+  for (const double rel : {0.2, 1.02, 1.1}) {
+    const double overlap = rel * small;
+    Sim s;
+    two_grains(s, small, large, -overlap, "normal linear kn " + num(KN) + " damping 0 friction 0.5");
+    // grain 1 held, grain 2 slid along y at a prescribed velocity
+    s.cmd("group slider id 2");
+    s.cmd("fix slide slider move linear 0.0 1e-3 0.0");
+    s.cmd("timestep 1e-10");
+    s.cmd("run 20");
+    const auto ft = tangential_force(s);
+    ASSERT_GT(norm(ft), 0.0);
+    const auto n = unit_axis(s);
+    const double r = s.eval("sqrt((x[2]-x[1])^2+(y[2]-y[1])^2+(z[2]-z[1])^2)");
+    const double r1 = small / 2, r2 = large / 2;
+    const double arm1 = std::min(std::fabs(r * r + r1 * r1 - r2 * r2) / (2 * r), r1);
+    const double arm2 = std::min(std::fabs(r * r + r2 * r2 - r1 * r1) / (2 * r), r2);
+    const double cross[3] = {ft[1] * n[2] - ft[2] * n[1], ft[2] * n[0] - ft[0] * n[2],
+                             ft[0] * n[1] - ft[1] * n[0]};
+    const auto torque = s.gather("torque", 3);    // ordered by atom ID
+    for (int k = 0; k < 3; k++) {
+      const double scale = arm2 * norm(ft);
+      EXPECT_NEAR(torque[k], arm1 * cross[k], 1e-9 * scale)
+          << "small grain, overlap/d_small " << rel << " axis " << k;
+      EXPECT_NEAR(torque[3 + k], arm2 * cross[k], 1e-9 * scale)
+          << "large grain, overlap/d_small " << rel << " axis " << k;
+    }
+  }
+}
