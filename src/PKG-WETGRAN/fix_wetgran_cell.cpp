@@ -38,7 +38,7 @@ static constexpr const char *AXES = "xyz";
 
 FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), cell_mass(0.0), mass_given(false), imax(0.0), grain_mass(0.0),
-    grain_diameter(0.0), temperature(nullptr), pressure(nullptr)
+    grain_diameter(0.0), order_warned(false), temperature(nullptr), pressure(nullptr)
 {
   if (domain->triclinic)
     error->all(FLERR, "Fix wetgran/cell does not support triclinic boxes (yet)");
@@ -56,8 +56,7 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
     } else if (utils::is_double(word)) {
       target[a] = std::stod(word);
     } else {
-      error->all(FLERR, "Fix wetgran/cell: '{}' expects a number or v_name, got '{}'", what,
-                 word);
+      error->all(FLERR, "Fix wetgran/cell: '{}' expects a number or v_name, got '{}'", what, word);
     }
   };
   while (iarg < narg) {
@@ -105,14 +104,15 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
       if (imax <= 0.0) error->all(FLERR, "Fix wetgran/cell: 'imax' must be > 0, got {}", imax);
       iarg += 2;
     } else {
-      error->all(FLERR, "Fix wetgran/cell: unknown keyword '{}' (expected x, y, z, iso, mass, imax)",
-                 key);
+      error->all(FLERR,
+                 "Fix wetgran/cell: unknown keyword '{}' (expected x, y, z, iso, mass, imax)", key);
     }
   }
   if (iso && axis_given)
     error->all(FLERR, "Fix wetgran/cell: 'iso' cannot be combined with per-axis x, y, z keywords");
   if (mode[0] == FIXED && mode[1] == FIXED && mode[2] == FIXED)
-    error->all(FLERR, "Fix wetgran/cell: no axis is under stress control (use x|y|z stress or iso)");
+    error->all(FLERR,
+               "Fix wetgran/cell: no axis is under stress control (use x|y|z stress or iso)");
   for (int a = 0; a < 3; a++) {
     if (mode[a] == STRESS && !domain->periodicity[a])
       error->all(FLERR, "Fix wetgran/cell: axis {} is under stress control but not periodic",
@@ -177,6 +177,29 @@ void FixWetgranCell::init()
                  target_var[a], AXES[a]);
   }
 
+  // checked before Modify::init() does, since a dynamic group is still empty here
+  if (group->dynamic[igroup])
+    error->all(FLERR, "Fix wetgran/cell: group {} is dynamic; dynamic groups are not supported",
+               group->names[igroup]);
+
+  // the measured stress needs the full-step grain velocities of this step
+  if (!order_warned) {
+    bool after = false;
+    for (const auto &ifix : modify->get_fix_list()) {
+      if (ifix == this) {
+        after = true;
+      } else if (after && ifix->time_integrate) {
+        if (comm->me == 0)
+          error->warning(FLERR,
+                         "Fix wetgran/cell {} is defined before time integration fix {} ({}): "
+                         "its stress then uses half-step velocities; define it after",
+                         id, ifix->id, ifix->style);
+        order_warned = true;
+        break;
+      }
+    }
+  }
+
   // group mass and mean grain size (inertial number)
   double local[3] = {0.0, 0.0, 0.0}, total[3];
   const int *mask = atom->mask;
@@ -187,7 +210,8 @@ void FixWetgranCell::init()
     local[2] += 1.0;
   }
   MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
-  if (total[2] == 0.0) error->all(FLERR, "Fix wetgran/cell: group {} is empty", group->names[igroup]);
+  if (total[2] == 0.0)
+    error->all(FLERR, "Fix wetgran/cell: group {} is empty", group->names[igroup]);
   if (!mass_given) cell_mass = total[0];
   grain_mass = total[0] / total[2];
   grain_diameter = total[1] / total[2];
@@ -224,7 +248,19 @@ void FixWetgranCell::measure_stress()
 }
 
 /* ----------------------------------------------------------------------
-   inertial number cap: |dL/dt|/L sqrt(m/(d sigma)) <= I_max
+   stress of the inertial number on axis a (force/area units): the measured
+   sigma_aa, or |Sigma_a| where sigma_aa <= 0 (no compressive stress to measure
+   I against); 0 = no cap on this axis
+------------------------------------------------------------------------- */
+
+double FixWetgranCell::cap_stress(int a) const
+{
+  const double stress = sigma[a] > 0.0 ? sigma[a] : std::fabs(target[a]);
+  return stress / force->nktv2p;
+}
+
+/* ----------------------------------------------------------------------
+   inertial number cap: |dL/dt|/L sqrt(m/(d sigma_aa)) <= I_max
 ------------------------------------------------------------------------- */
 
 void FixWetgranCell::cap_rates()
@@ -232,7 +268,7 @@ void FixWetgranCell::cap_rates()
   if (imax <= 0.0) return;
   for (int a = 0; a < 3; a++) {
     if (mode[a] != STRESS) continue;
-    const double stress = std::fabs(target[a]) / force->nktv2p;
+    const double stress = cap_stress(a);
     if (stress <= 0.0) continue;
     const double max_rate =
         imax * std::sqrt(grain_diameter * stress * force->ftm2v / grain_mass) * domain->prd[a];
@@ -324,10 +360,11 @@ double FixWetgranCell::compute_vector(int n)
     double inertial = 0.0;
     for (int b = 0; b < 3; b++) {
       if (mode[b] != STRESS || grain_diameter <= 0.0) continue;
-      const double stress = std::fabs(target[b]) / force->nktv2p;
+      const double stress = cap_stress(b);
       if (stress <= 0.0) continue;
-      inertial = std::max(inertial, std::fabs(rate[b] / domain->prd[b]) *
-                                        std::sqrt(grain_mass / (grain_diameter * stress * force->ftm2v)));
+      inertial = std::max(inertial,
+                          std::fabs(rate[b] / domain->prd[b]) *
+                              std::sqrt(grain_mass / (grain_diameter * stress * force->ftm2v)));
     }
     return inertial;
   }

@@ -43,20 +43,21 @@ class FixWetgranCell : public Fix {
   enum { FIXED = 0, STRESS = 1 };
 
  private:
-  int mode[3];                // FIXED or STRESS per axis
-  double target[3];           // Sigma_a (pressure units, compression positive)
-  std::string target_var[3];  // equal-style variable giving Sigma_a, or ""
+  int mode[3];                  // FIXED or STRESS per axis
+  double target[3];             // Sigma_a (pressure units, compression positive)
+  std::string target_var[3];    // equal-style variable giving Sigma_a, or ""
   int target_ivar[3];
-  double cell_mass;           // M (mass units); 0 = total mass of the group
+  double cell_mass;    // M (mass units); 0 = total mass of the group
   bool mass_given;
-  double imax;                // cap on the inertial number, 0 = none
+  double imax;    // cap on the inertial number, 0 = none
 
-  double length0[3];       // L_a at the start (strain reference)
-  double rate[3];          // dL_a/dt
-  double accel[3];         // d2L_a/dt2 at the last stress evaluation
-  double sigma[3];         // sigma_aa at the last evaluation
-  double strain_rate[3];   // (dL_a/dt)/L_a, the affine velocity gradient (read by pair wetgran)
+  double length0[3];        // L_a at the start (strain reference)
+  double rate[3];           // dL_a/dt
+  double accel[3];          // d2L_a/dt2 at the last stress evaluation
+  double sigma[3];          // sigma_aa at the last evaluation
+  double strain_rate[3];    // (dL_a/dt)/L_a, the affine velocity gradient (read by pair wetgran)
   double grain_mass, grain_diameter;    // means over the group (inertial number)
+  bool order_warned;                    // the fix order warning was given
 
   std::string id_temp, id_press;    // computes in use (fix_modify press may replace id_press)
   std::string own_press;            // the pressure compute this fix created
@@ -64,6 +65,7 @@ class FixWetgranCell : public Fix {
 
   void update_targets();
   void measure_stress();
+  double cap_stress(int) const;
   void cap_rates();
   void remap(const double *newlength);
 };

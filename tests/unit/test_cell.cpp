@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 using namespace wetgran_test;
 
@@ -63,6 +66,52 @@ double fcc_strain(double p)
   return 0.5 * (lo + hi) / D;
 }
 
+// stress of an n x n x n FCC crystal of equal frictionless dry Hertz grains (diameter D),
+// cube axes along x, y, z, deformed affinely to the box lengths l: the 12 neighbours of a
+// grain sit at (+-l_a, +-l_b)/(2n) in each plane ab, and sigma_ab = (1/V) sum over contacts
+// of F r n_a n_b, with V/N = l_x l_y l_z / (4 n^3) and half of the 12 neighbours per grain
+std::array<double, 3> fcc_hertz_stress(int n, const double *l)
+{
+  const double c = E / (1 - NU * NU) / 3 * std::sqrt(D);
+  const double volume_per_grain = l[0] * l[1] * l[2] / (4.0 * n * n * n);
+  std::array<double, 3> sigma = {0.0, 0.0, 0.0};
+  for (int a = 0; a < 3; a++) {
+    const int b = (a + 1) % 3;
+    const double ea = l[a] / (2 * n), eb = l[b] / (2 * n), r = std::sqrt(ea * ea + eb * eb);
+    const double delta = D - r;
+    if (delta <= 0) continue;
+    const double force = c * std::pow(delta, 1.5);
+    // 4 neighbours in this plane, each contact shared by two grains
+    sigma[a] += 0.5 * 4 * force * ea * ea / r / volume_per_grain;
+    sigma[b] += 0.5 * 4 * force * eb * eb / r / volume_per_grain;
+  }
+  return sigma;
+}
+
+// solution of M L'' = -L^2 P (isotropic cell, sigma = 0) at the times t, from L(0) = l0 at
+// rest, by RK4 with step h
+std::vector<double> iso_gas_length(double l0, double p_over_m, double h,
+                                   const std::vector<double> &t)
+{
+  std::vector<double> out;
+  double l = l0, v = 0, now = 0;
+  auto acc = [&](double x) { return -p_over_m * x * x; };
+  for (double until : t) {
+    const int nsteps = static_cast<int>(std::lround((until - now) / h));
+    for (int k = 0; k < nsteps; k++) {
+      const double k1l = v, k1v = acc(l);
+      const double k2l = v + 0.5 * h * k1v, k2v = acc(l + 0.5 * h * k1l);
+      const double k3l = v + 0.5 * h * k2v, k3v = acc(l + 0.5 * h * k2l);
+      const double k4l = v + h * k3v, k4v = acc(l + h * k3l);
+      l += h / 6 * (k1l + 2 * k2l + 2 * k3l + k4l);
+      v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+    now += nsteps * h;
+    out.push_back(l);
+  }
+  return out;
+}
+
 }    // namespace
 
 TEST(Cell, FccCrystalSettlesToLatticeStrain)
@@ -82,25 +131,38 @@ TEST(Cell, FccCrystalSettlesToLatticeStrain)
   EXPECT_LT(s.eval("ke"), 1e-25);
 }
 
-TEST(Cell, OedometricKeepsLateralLengths)
+TEST(Cell, OedometricFccCrystalFollowsHertz)
 {
+  // frictionless dry Hertz FCC crystal, neighbours just touching, compressed along x with
+  // y and z fixed. Only the neighbours in the xy and xz planes come into contact; the
+  // stress follows from the contact law at the final box lengths (fcc_hertz_stress)
   const double p = 1e5;
+  const int n = 3;
   Sim s;
-  fcc_crystal(s, 3, D, HERTZ_DAMPED);
-  const double ly = s.eval("ly"), lz = s.eval("lz");
+  fcc_crystal(s, n, D, HERTZ_DAMPED);
+  const double lx0 = s.eval("lx"), ly = s.eval("ly"), lz = s.eval("lz");
   s.cmd("fix cell all wetgran/cell x stress " + num(p) + " y fixed z fixed");
-  s.cmd("compute p all pressure NULL virial");
   s.cmd("run 30000");
   EXPECT_EQ(s.eval("ly"), ly);
   EXPECT_EQ(s.eval("lz"), lz);
-  EXPECT_NEAR(s.eval("f_cell[7]"), p, 1e-4 * p);
-  EXPECT_GT(s.eval("f_cell[10]"), 0.0) << "compressed along x";
+  const double l[3] = {s.eval("lx"), ly, lz};
+  EXPECT_NEAR(s.eval("f_cell[10]"), (lx0 - l[0]) / lx0, 1e-15);
   EXPECT_EQ(s.eval("f_cell[11]"), 0.0);
-  // K_0 = mean lateral / axial stress, as compute pressure gives them
-  const double k0 = 0.5 * (s.eval("c_p[2]") + s.eval("c_p[3]")) / s.eval("c_p[1]");
-  EXPECT_NEAR(s.eval("f_cell[17]"), k0, 1e-6 * k0);
-  EXPECT_GT(k0, 0.1);
-  EXPECT_LT(k0, 1.0);
+  const auto sigma = fcc_hertz_stress(n, l);
+  // equilibrium (MODEL.md 4, dry: F_1 = P d^2, so |sigma_xx - P| < 1e-4 P): the contact law
+  // at the final lengths gives the prescribed stress, and the fix measures it (the viscous
+  // part, proportional to the remaining cell rate, is within the same tolerance)
+  EXPECT_NEAR(sigma[0], p, 1e-4 * p);
+  for (int a = 0; a < 3; a++)
+    EXPECT_NEAR(s.eval("f_cell[" + std::to_string(7 + a) + "]"), sigma[a], 1e-4 * p) << a;
+  // K_0 = 1/(2 (1 - eps)^2), about 0.5 + eps with eps = 2.5e-4 here, whatever the force
+  // magnitude, since all loaded contacts are equivalent and carry the same force (elastic
+  // and viscous) and the yz neighbours stay just touching. The crystal moves affinely (no
+  // kinetic part), so the fix's K_0 matches to rounding
+  const double k0 = 0.5 * (sigma[1] + sigma[2]) / sigma[0];
+  EXPECT_NEAR(k0, 0.5 * (lx0 / l[0]) * (lx0 / l[0]), 1e-12);
+  EXPECT_GT(k0 - 0.5, 1e-4);
+  EXPECT_NEAR(s.eval("f_cell[17]"), k0, 1e-9 * k0);
 }
 
 TEST(Cell, DisorderedPackingReachesEquilibrium)
@@ -143,21 +205,57 @@ TEST(Cell, MomentumIsConserved)
   EXPECT_NE(s.eval("f_cell[10]"), 0.0) << "the cell moved";
 }
 
-TEST(Cell, ForceFreeGasFollowsTheCellAffinely)
+TEST(Cell, OedometricForceFreeGasFollowsAParabola)
 {
-  // grains far apart, at rest relative to the cell: the cell shrinks (sigma = 0 < P), the
-  // grains follow affinely, no force or velocity appears
+  // grains far apart (gaps of d) at rest: sigma = 0 exactly, so M L_x'' = -L_y L_z P with
+  // L_y, L_z fixed, a constant acceleration; velocity Verlet integrates it exactly, so
+  // L_x(t) = L_0 - (L_y L_z P / M) t^2 / 2 to rounding (SI units: nktv2p = ftm2v = 1)
+  const double p = 2e4, mass = 1e-7, dt = 2e-8;
   Sim s;
-  fcc_crystal(s, 2, 2 * D, "normal hertz E 70e9 nu 0.3 damping 0.7");
+  fcc_crystal(s, 2, 2 * D, HERTZ_DAMPED);
+  const double l0 = s.eval("lx"), ly = s.eval("ly"), lz = s.eval("lz");
   const double x5 = s.eval("(x[5]-xlo)/lx"), y7 = s.eval("(y[7]-ylo)/ly");
-  s.cmd("fix cell all wetgran/cell iso 1e3");
-  s.cmd("run 2000");
-  EXPECT_GT(s.eval("f_cell[10]"), 1e-6) << "the cell shrank";
+  s.cmd("fix cell all wetgran/cell x stress " + num(p) + " y fixed z fixed mass " + num(mass));
+  const double accel = -ly * lz * p / mass;
+  for (int k = 1; k <= 4; k++) {
+    s.cmd("run 500");
+    const double t = 500 * k * dt;
+    EXPECT_NEAR(s.eval("lx"), l0 + 0.5 * accel * t * t, 1e-13 * l0) << "t " << t;
+    EXPECT_NEAR(s.eval("f_cell[4]"), accel * t, 1e-10 * std::fabs(accel * t)) << "t " << t;
+  }
+  EXPECT_GT(s.eval("f_cell[10]"), 0.05) << "a real compression, still without contacts";
+  EXPECT_EQ(s.eval("ly"), ly);
+  EXPECT_EQ(s.eval("lz"), lz);
   EXPECT_EQ(s.eval("ke"), 0.0);
   EXPECT_EQ(s.eval("fmax"), 0.0);
-  // reduced coordinates are kept
+  // the grains follow affinely: reduced coordinates are kept
   EXPECT_NEAR(s.eval("(x[5]-xlo)/lx"), x5, 1e-12);
   EXPECT_NEAR(s.eval("(y[7]-ylo)/ly"), y7, 1e-12);
+}
+
+TEST(Cell, IsotropicForceFreeGasFollowsTheCellOde)
+{
+  // the same gas under isotropic control: Omega/L_a = L^2 on each axis of the cube, so
+  // M L'' = -L^2 P, integrated here by RK4 (step dt/20), with M the default, the total grain
+  // mass. Velocity Verlet's global error is of order (omega dt)^2 = 1e-7 of the displacement
+  // (omega^2 = 2 P L / M), i.e. 1e-8 L for a displacement of 0.1 L, the tolerance; a
+  // first-order error in the fix's integration would be of order dt/T = 5e-4 of the
+  // displacement (5e-5 L), a wrong face area Omega/L_a a few percent of it
+  const double p = 1.2e4, dt = 2e-8;
+  Sim s;
+  fcc_crystal(s, 2, 2 * D, HERTZ_DAMPED);
+  const double l0 = s.eval("lx"), mass = s.eval("count(all)") * grain_mass(D);
+  s.cmd("fix cell all wetgran/cell iso " + num(p));
+  const std::vector<double> times = {500 * dt, 1000 * dt, 1500 * dt, 2000 * dt};
+  const auto expected = iso_gas_length(l0, p / mass, dt / 20, times);
+  for (size_t k = 0; k < times.size(); k++) {
+    s.cmd("run 500");
+    for (const char *edge : {"lx", "ly", "lz"})
+      EXPECT_NEAR(s.eval(edge), expected[k], 1e-8 * l0) << edge << " at t " << times[k];
+  }
+  EXPECT_GT(1 - expected.back() / l0, 0.05) << "a real compression, still without contacts";
+  EXPECT_EQ(s.eval("ke"), 0.0);
+  EXPECT_EQ(s.eval("fmax"), 0.0);
 }
 
 TEST(Cell, AffineVelocityAcrossPeriodicImages)
@@ -181,20 +279,38 @@ TEST(Cell, AffineVelocityAcrossPeriodicImages)
     EXPECT_NEAR(forces[0][k], forces[1][k], 1e-9 * std::fabs(forces[0][k]) + 1e-30) << k;
 }
 
-TEST(Cell, InertialNumberCapHolds)
+TEST(Cell, InertialNumberCapUsesTheMeasuredStress)
 {
-  const double imax = 1e-3;
+  // a loading step of an oedometric FCC crystal at rest under 5e4 Pa along x: the target
+  // becomes 1e5 Pa, and the measured sigma_xx lags behind it. I is computed here, for every
+  // step, from the change of L_x over the step, the grain mass and diameter, and sigma_xx
+  // of a compute pressure at the start of the step (the stress when the drift is capped)
+  const double imax = 1e-3, p0 = 5e4, p1 = 1e5, dt = 2e-8, m = grain_mass(D);
+  const int nsteps = 3000;
   Sim s;
-  fcc_crystal(s, 2, 1.2 * D, HERTZ_DAMPED);
-  s.cmd("fix cell all wetgran/cell iso 1e6 imax " + num(imax) + " mass 1e-12");
-  double largest = 0;
-  for (int k = 0; k < 20; k++) {
-    s.cmd("run 50");
-    const double inertial = s.eval("f_cell[16]");
-    largest = std::max(largest, inertial);
-    EXPECT_LE(inertial, imax * (1 + 1e-12)) << "chunk " << k;
+  fcc_crystal(s, 3, D, HERTZ_DAMPED);
+  s.cmd("fix cell all wetgran/cell x stress " + num(p0) + " y fixed z fixed");
+  s.cmd("run 30000");
+  s.cmd("unfix cell");
+  s.cmd("fix cell all wetgran/cell x stress " + num(p1) + " y fixed z fixed imax " + num(imax));
+  s.cmds("compute t all temp\ncompute p all pressure t\nvariable lx equal lx\n");
+  s.cmd("fix record all vector 1 v_lx c_p[1]");
+  s.cmd("run " + std::to_string(nsteps));
+  double largest_loading = 0;
+  for (int k = 1; k <= nsteps; k++) {
+    const double l = s.eval("f_record[" + std::to_string(k) + "][1]");
+    const double lnext = s.eval("f_record[" + std::to_string(k + 1) + "][1]");
+    const double sigma = s.eval("f_record[" + std::to_string(k) + "][2]");
+    ASSERT_GT(sigma, 0.0) << "step " << k - 1;
+    const double inertial = std::fabs(lnext - l) / (dt * l) * std::sqrt(m / (D * sigma));
+    // the finite difference of L loses about 8 digits
+    EXPECT_LE(inertial, imax * (1 + 1e-6)) << "step " << k - 1 << " sigma_xx " << sigma;
+    if (sigma < 0.8 * p1) largest_loading = std::max(largest_loading, inertial);
   }
-  EXPECT_GT(largest, 0.99 * imax) << "the cap was reached";
+  // the cap acts while the measured stress is well below the target (a cap from the target
+  // would allow I up to imax sqrt(P/sigma_xx) there)
+  EXPECT_GT(largest_loading, 0.999 * imax);
+  EXPECT_LE(s.eval("f_cell[16]"), imax * (1 + 1e-12));
 }
 
 TEST(Cell, RestartMidCompressionContinuesExactly)
@@ -236,6 +352,34 @@ TEST(Cell, EquilibriumDetectorFlagsMotion)
   EXPECT_EQ(s.eval("c_eq"), 1.0);
 }
 
+TEST(Cell, WarnsOnceWhenDefinedBeforeTheIntegrator)
+{
+  // the stress of final_integrate uses full-step velocities only if fix nve/sphere comes first
+  auto warnings = [](bool before) {
+    const std::string file = ::testing::TempDir() + "wetgran_cell_order.log";
+    Sim s;
+    fcc_crystal(s, 1, 2 * D, HERTZ_DAMPED);
+    if (before) s.cmd("unfix nve");
+    s.cmd("fix cell all wetgran/cell iso 1e3");
+    if (before) s.cmd("fix nve all nve/sphere");
+    s.cmd("log " + file);
+    s.cmd("run 10");
+    s.cmd("run 10");
+    s.cmd("log none");
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(file.c_str());
+    const std::string message =
+        "WARNING: Fix wetgran/cell cell is defined before time integration fix nve (nve/sphere)";
+    int count = 0;
+    for (auto at = text.find(message); at != std::string::npos; at = text.find(message, at + 1))
+      count++;
+    return count;
+  };
+  EXPECT_EQ(warnings(true), 1);
+  EXPECT_EQ(warnings(false), 0);
+}
+
 TEST(CellErrors, BadInput)
 {
   auto err = [](const std::string &fix) {
@@ -262,6 +406,11 @@ TEST(CellErrors, BadInput)
   EXPECT_NE(err("fix c all wetgran/cell x stress 1 y fixed z fixed\nfix d all deform 1 x scale 0.9")
                 .find("Must not have multiple fixes change box parameter x"),
             std::string::npos);
+  const auto dynamic = err("region r block INF INF INF INF INF INF\n"
+                           "group moving dynamic all region r\nfix c moving wetgran/cell iso 1");
+  EXPECT_NE(dynamic.find("group moving is dynamic; dynamic groups are not supported"),
+            std::string::npos)
+      << dynamic;
   const auto nonperiodic = error_message([](Sim &s) {
     s.cmds("units si\natom_style sphere\nboundary f p p\nregion b block 0 1 0 1 0 1\n"
            "create_box 1 b\nfix c all wetgran/cell x stress 1\n");
