@@ -6,8 +6,14 @@
    at configure time into wetgran_style_headers.h.
 ------------------------------------------------------------------------- */
 
+#include "force.h"
+#include "lammps.h"
 #include "lammpsplugin.h"
+#include "utils.h"
 #include "version.h"
+
+#include <cstdio>
+#include <string>
 
 #include "wetgran_style_headers.h"
 
@@ -25,11 +31,34 @@ template <typename T> void *styled_creator(void *lmp, int narg, char **arg)
   return new T(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 
+// Registers the styles with one "Loading plugin" line for the package instead of one per
+// style: LAMMPS' own per-style messages are held back while registering, unless the package
+// is already known to this LAMMPS (then its notices about overrides and repeated loads count).
 class Registrar {
  public:
   Registrar(void *lmp, void *handle, void *regfunc) :
       lmp(lmp), handle(handle), reg(reinterpret_cast<lammpsplugin_regfunc>(regfunc))
   {
+    auto *host = static_cast<LAMMPS *>(lmp);
+    quiet = host->force->pair_map->count("wetgran") == 0;
+    if (quiet) {
+      screen = host->screen;
+      logfile = host->logfile;
+      host->screen = host->logfile = nullptr;
+    }
+  }
+
+  ~Registrar()
+  {
+    if (!quiet) return;
+    auto *host = static_cast<LAMMPS *>(lmp);
+    host->screen = screen;
+    host->logfile = logfile;
+    utils::logmesg(host, "Loading plugin: WETGRAN wet granular materials, {} styles ({})\n", count,
+                   names);
+    if (std::string(LAMMPS_VERSION) != host->version)
+      utils::logmesg(host, "  compiled for LAMMPS version {}, loaded into LAMMPS version {}\n",
+                     LAMMPS_VERSION, host->version);
   }
 
   void add(const char *style, const char *name, lammpsplugin_factory1 *creator)
@@ -47,8 +76,9 @@ class Registrar {
   }
 
  private:
-  lammpsplugin_t base(const char *style, const char *name) const
+  lammpsplugin_t base(const char *style, const char *name)
   {
+    names += std::string(count++ ? ", " : "") + style + " " + name;
     lammpsplugin_t plugin;
     plugin.version = LAMMPS_VERSION;
     plugin.style = style;
@@ -61,6 +91,10 @@ class Registrar {
 
   void *lmp, *handle;
   lammpsplugin_regfunc reg;
+  bool quiet;
+  FILE *screen = nullptr, *logfile = nullptr;
+  int count = 0;
+  std::string names;
 };
 
 }    // namespace
