@@ -58,3 +58,41 @@ TEST(Mpi, CellCompressionTwoRanksMatchOneRank)
 {
   EXPECT_LT(two_ranks_against_one("on", "fix cell all wetgran/cell iso 2e4"), 1e-9);
 }
+
+TEST(Mpi, MechanismChangeBetweenRunsTwoRanksMatchOneRank)
+{
+  // the history re-laid out between runs (wet -> dry with rolling -> all again) on each rank,
+  // with pairs across the processor boundary, then a restart written after the change
+  const std::string file = ::testing::TempDir() + "wetgran_mpi_switch.bin";
+  auto run = [&](MPI_Comm comm, bool restart) {
+    Sim s(comm);
+    if (!restart) {
+      wet_gas(s, "on");
+      s.cmd("run 1500");
+      s.cmd("pair_coeff * * normal hertz E 70e9 nu 0.3 damping 0.3 friction 0.3 rolling " +
+            num(0.02 * D) + " k 1e-6");
+      s.cmd("run 700");
+      s.cmd("pair_coeff * * " + full_physics_coeff());
+      s.cmd("run 700");
+      s.cmd("write_restart " + file);
+    } else {
+      s.cmd("read_restart " + file);
+      s.cmd("neighbor " + num(0.1 * D) + " bin");
+      s.cmd("neigh_modify every 1 delay 0 check yes");
+      s.cmd("fix nve all nve/sphere");
+    }
+    s.cmd("run 600");
+    return state(s);
+  };
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const auto two = run(MPI_COMM_WORLD, false);
+  const auto two_restarted = run(MPI_COMM_WORLD, true);
+  MPI_Comm one = self_comm();
+  const auto single = me == 0 ? run(one, false) : two;
+  MPI_Comm_free(&one);
+  EXPECT_LT(state_difference(two, single), 1e-9);
+  EXPECT_LT(state_difference(two_restarted, two), 1e-9);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::remove(file.c_str());
+}
