@@ -37,8 +37,8 @@ static constexpr const char *STYLE = "wetgran/clusters";
 ------------------------------------------------------------------------- */
 
 ComputeWetgranClusters::ComputeWetgranClusters(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), contacts_only(false), values(nullptr),
-    nmax(0), label(nullptr)
+    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), contacts_only(false),
+    history_warned(false), values(nullptr), nmax(0), label(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -87,7 +87,7 @@ ComputeWetgranClusters::~ComputeWetgranClusters()
 void ComputeWetgranClusters::init()
 {
   pair = analysis_pair(lmp, STYLE);
-  request_pair_list(lmp, this);
+  request_pair_list(lmp, this, pair);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,19 +116,20 @@ void ComputeWetgranClusters::evaluate()
   const int *type = atom->type;
   const double *radius = atom->radius;
   links.clear();
+  bigint missing = 0;    // pairs whose history pair_forces() did not find
   walk_pairs(lmp, list, groupbit, [&](const PairSample &s) {
     if (contacts_only) {
-      if (s.gap >= 0.0) return;
+      if (!in_contact(s.gap)) return;
     } else {
       const PairParams &p = pair->pair_params(type[s.i], type[s.j]);
-      if (s.gap >= 0.0 && s.gap > interaction_range(p, radius[s.i], radius[s.j])) return;
+      if (!within_reach(p, radius[s.i], radius[s.j], s.gap)) return;
     }
     PairForces f;
-    pair->pair_forces(s.i, s.j, f);
+    if (!pair->pair_forces(s.i, s.j, f)) missing++;
     if (!f.interacting) return;
-    if (contacts_only && s.gap >= 0.0) return;
     links.emplace_back(s.i, s.j);
   });
+  report_missing_history(lmp, STYLE, id, missing, history_warned);
 
   // every grain starts as its own cluster
 

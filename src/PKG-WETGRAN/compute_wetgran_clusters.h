@@ -49,7 +49,8 @@ class ComputeWetgranClusters : public Compute {
 
   class PairWetgran *pair;
   class NeighList *list;
-  bool contacts_only;    // links are contacts only (else contacts and bridges)
+  bool contacts_only;     // links are contacts only (else contacts and bridges)
+  bool history_warned;    // the warning on pairs without history was given
   double *values;
   int nmax;
   double *label;    // per atom: smallest atom ID of its cluster, 0 outside the group

@@ -61,8 +61,8 @@ struct ForceSample {
 ComputeWetgranContacts::ComputeWetgranContacts(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), list(nullptr), gap_list(nullptr), tolerance(0.0),
     table(Table::NONE), pnc_max(0), nbins(0), force_lo(0.0), force_hi(0.0), scale(Scale::F0),
-    mean_diameter(0.0), list_reach(0.0), values(nullptr), table_array(nullptr), nmax(0),
-    counts(nullptr)
+    mean_diameter(0.0), list_reach(0.0), history_warned(false), values(nullptr),
+    table_array(nullptr), nmax(0), counts(nullptr)
 {
   std::string table_key;
   auto number = [&](int iarg, const std::string &key) {
@@ -201,7 +201,7 @@ void ComputeWetgranContacts::init()
   }
   double local[2] = {sum, n}, global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&rmax, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   mean_diameter = global[1] > 0.0 ? global[0] / global[1] : 0.0;
 
   // (the pair's cutoffs are per type pair: a list of one cutoff for all pairs is simpler)
@@ -210,7 +210,8 @@ void ComputeWetgranContacts::init()
     const double hmax = *std::max_element(zh_values.begin(), zh_values.end());
     const double needed = 2.0 * rmax + hmax * mean_diameter;
     list_reach = std::max(pair->cutforce, needed) * (1.0 + LIST_MARGIN);
-    const double ghost_cut = std::max(pair->cutforce + neighbor->skin, comm->cutghostuser);
+    // the ghost cutoff follows the whole pair style (all sub-styles under hybrid)
+    const double ghost_cut = std::max(force->pair->cutforce + neighbor->skin, comm->cutghostuser);
     if (list_reach > ghost_cut)
       error->all(FLERR,
                  "Compute {}: keyword 'zh' up to h/d = {} needs pairs up to distance {}, beyond "
@@ -218,7 +219,7 @@ void ComputeWetgranContacts::init()
                  STYLE, hmax, list_reach, ghost_cut);
   }
   // interactions from a copy of the pair's list; the gaps of z(h) from a list of their own
-  request_pair_list(lmp, this, PAIR_LIST);
+  request_pair_list(lmp, this, pair, PAIR_LIST);
   if (table == Table::ZH) {
     auto *req = neighbor->add_request(this, NeighConst::REQ_OCCASIONAL);
     req->set_cutoff(list_reach);
@@ -275,7 +276,7 @@ void ComputeWetgranContacts::evaluate()
   }
   double grains[3];
   MPI_Allreduce(grain, grains, 3, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&rmax, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   const double ngrains = grains[0];
   mean_diameter = ngrains > 0.0 ? grains[2] / ngrains : 0.0;
 
@@ -313,6 +314,7 @@ void ComputeWetgranContacts::evaluate()
   };
   std::vector<double> sums(NSUMS + nzh, 0.0);
   std::vector<ForceSample> samples;
+  bigint missing = 0;    // pairs whose history pair_forces() did not find
 
   if (nzh > 0)
     walk_pairs(lmp, gap_list, groupbit, [&](const PairSample &s) {
@@ -325,14 +327,14 @@ void ComputeWetgranContacts::evaluate()
     const int i = s.i, j = s.j;
     const PairParams &p = pair->pair_params(type[i], type[j]);
     const double ri = radius[i], rj = radius[j];
-    const double range = interaction_range(p, ri, rj);
-    if (s.gap <= range && s.once) sums[S_RUPTURE] += 1.0;
-    if (s.gap >= 0.0 && s.gap > range) return;    // beyond contact and rupture distance
+    // z(D_r): contacts and pairs within their rupture distance
+    if (!within_reach(p, ri, rj, s.gap)) return;
+    if (s.once) sums[S_RUPTURE] += 1.0;
 
     PairForces f;
-    pair->pair_forces(i, j, f);
+    if (!pair->pair_forces(i, j, f)) missing++;
     if (!f.interacting) return;
-    const bool contact = s.gap < 0.0;
+    const bool contact = in_contact(s.gap);
 
     counts[i][0] += contact ? 1.0 : 0.0;
     counts[i][1] += f.bridged ? 1.0 : 0.0;
@@ -363,6 +365,7 @@ void ComputeWetgranContacts::evaluate()
       samples.push_back({f.fn, PI * dij * p.bridge.gamma * p.bridge.cos_theta, cls});
     }
   });
+  report_missing_history(lmp, STYLE, id, missing, history_warned);
 
   // the counts of ghost grains belong to their owners
 

@@ -75,6 +75,8 @@ class ComputeWetgranContacts : public Compute {
   double mean_diameter;    // <d> of the group at init (z(h) reach)
   double list_reach;       // cutoff of an own, longer list for z(h); 0 = the pair's
 
+  bool history_warned;    // the warning on pairs without history was given
+
   double *values;
   double **table_array;
   int nmax;

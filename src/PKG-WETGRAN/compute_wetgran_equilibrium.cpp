@@ -29,9 +29,8 @@ static constexpr int NVALUES = 6;    // 4 ratios, satisfied flag, F_1
 /* ---------------------------------------------------------------------- */
 
 ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), tol_force(1e-4), tol_moment(1e-4), tol_stress(1e-4),
-    tol_kinetic(1e-8), diameter_user(0.0), f0_user(0.0), pressure_user(-1.0),
-    rotational_energy(false), cell(nullptr),
+    Compute(lmp, narg, arg), tol_force(1e-4), tol_moment(1e-4), tol_stress(1e-4), tol_kinetic(1e-8),
+    diameter_user(0.0), f0_user(0.0), pressure_user(-1.0), rotational_energy(false), cell(nullptr),
     diameter(0.0), f0(0.0)
 {
   scalar_flag = vector_flag = 1;
@@ -43,7 +42,8 @@ ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute wetgran/equilibrium " + key, error);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, "compute wetgran/equilibrium " + key, error);
     const std::string word = arg[iarg + 1];
     if (key == "cell") {
       cell_id = word;
@@ -66,9 +66,10 @@ ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char
       if (value <= 0.0)
         error->all(FLERR, "Compute wetgran/equilibrium: '{}' tolerance must be > 0, got {}", key,
                    value);
-      (key == "force" ? tol_force : key == "moment" ? tol_moment : key == "stress" ? tol_stress
-                                                                                   : tol_kinetic) =
-          value;
+      (key == "force"        ? tol_force
+           : key == "moment" ? tol_moment
+           : key == "stress" ? tol_stress
+                             : tol_kinetic) = value;
     } else if (key == "diameter") {
       if (value <= 0.0)
         error->all(FLERR, "Compute wetgran/equilibrium: 'diameter' must be > 0, got {}", value);
@@ -106,7 +107,8 @@ void ComputeWetgranEquilibrium::init()
   } else {
     auto cells = modify->get_fix_by_style("^wetgran/cell$");
     if (cells.size() > 1)
-      error->all(FLERR, "Compute wetgran/equilibrium: several fix wetgran/cell, choose with 'cell'");
+      error->all(FLERR,
+                 "Compute wetgran/equilibrium: several fix wetgran/cell, choose with 'cell'");
     if (!cells.empty()) cell = dynamic_cast<FixWetgranCell *>(cells.front());
   }
 
@@ -124,10 +126,11 @@ void ComputeWetgranEquilibrium::init()
     diameter = total[0] / total[1];
   }
 
-  // F_0 = pi d Gamma cos(theta) of the first wet type pair of pair wetgran
+  // F_0 = pi d Gamma cos(theta) of the first wet type pair of pair wetgran (alone or the one
+  // wetgran sub-style of hybrid; pair_match() with exact = 1 compares names, no regex)
   f0 = f0_user;
   if (f0 == 0.0) {
-    auto *pair = dynamic_cast<PairWetgran *>(force->pair_match("^wetgran$", 1, 0));
+    auto *pair = dynamic_cast<PairWetgran *>(force->pair_match("wetgran", 1, 0));
     if (pair) {
       for (int i = 1; i <= atom->ntypes && f0 == 0.0; i++)
         for (int j = i; j <= atom->ntypes && f0 == 0.0; j++) {
@@ -187,7 +190,7 @@ void ComputeWetgranEquilibrium::evaluate()
     values[3] = (sums[1] > 0.0 ? sums[0] / sums[1] : 0.0) / (tol_kinetic * f1 * d);
   }
   values[4] = (values[0] < 1.0 && values[1] < 1.0 && values[2] < 1.0 && values[3] < 1.0) ? 1.0
-                                                                                       : 0.0;
+                                                                                         : 0.0;
   values[5] = f1;
 }
 

@@ -30,7 +30,7 @@ class ComputeWetgranEquilibrium : public Compute {
   // tolerances of the four criteria, relative to F_1, F_1 d, F_1/d^2, F_1 d
   double tol_force, tol_moment, tol_stress, tol_kinetic;
   double diameter_user, f0_user, pressure_user;    // 0 = taken from grains, pair, cell
-  bool rotational_energy;    // criterion 4 counts rotation too (energy total)
+  bool rotational_energy;                          // criterion 4 counts rotation too (energy total)
   std::string cell_id;
   class FixWetgranCell *cell;
 

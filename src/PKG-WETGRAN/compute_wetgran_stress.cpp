@@ -47,7 +47,8 @@ inline void add_dyad(double *t, const double *r, const double *f)
 ------------------------------------------------------------------------- */
 
 ComputeWetgranStress::ComputeWetgranStress(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), values(nullptr), parts(nullptr)
+    Compute(lmp, narg, arg), pair(nullptr), list(nullptr), history_warned(false), values(nullptr),
+    parts(nullptr)
 {
   if (narg > 3)
     error->all(FLERR, "Compute {}: unknown keyword '{}' (the style takes no keywords)", STYLE,
@@ -88,7 +89,7 @@ void ComputeWetgranStress::init()
 {
   pair = analysis_pair(lmp, STYLE);
   if (domain->dimension != 3) error->all(FLERR, "Compute {} requires a 3d system", STYLE);
-  request_pair_list(lmp, this);
+  request_pair_list(lmp, this, pair);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,17 +117,18 @@ void ComputeWetgranStress::evaluate()
   double sums[NSUMS] = {0.0};
   double *fabric = sums + NPARTS * NCOMP;
   double &ncontacts = sums[NSUMS - 1];
+  bigint missing = 0;    // pairs whose history pair_forces() did not find
 
   walk_pairs(lmp, list, groupbit, [&](const PairSample &s) {
     if (!s.once) return;
     const PairParams &p = pair->pair_params(type[s.i], type[s.j]);
-    if (s.gap >= 0.0 && s.gap > interaction_range(p, radius[s.i], radius[s.j])) return;
+    if (!within_reach(p, radius[s.i], radius[s.j], s.gap)) return;
     PairForces f;
-    pair->pair_forces(s.i, s.j, f);
+    if (!pair->pair_forces(s.i, s.j, f)) missing++;
     if (!f.interacting) return;
 
     const double n[3] = {s.del[0] / s.r, s.del[1] / s.r, s.del[2] / s.r};
-    const bool contact = s.gap < 0.0;
+    const bool contact = in_contact(s.gap);
     // the force on j exactly as the pair applies it
     double fj[3];
     for (int k = 0; k < 3; k++) fj[k] = f.fn * n[k] + f.ft[k];
@@ -147,6 +149,7 @@ void ComputeWetgranStress::evaluate()
       ncontacts += 1.0;
     }
   });
+  report_missing_history(lmp, STYLE, id, missing, history_warned);
 
   double total[NSUMS];
   MPI_Allreduce(sums, total, NSUMS, MPI_DOUBLE, MPI_SUM, world);

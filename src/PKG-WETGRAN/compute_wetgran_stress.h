@@ -45,6 +45,7 @@ class ComputeWetgranStress : public Compute {
 
   class PairWetgran *pair;
   class NeighList *list;
+  bool history_warned;    // the warning on pairs without history was given
   double *values;
   double **parts;
 };

@@ -10,14 +10,18 @@
 #define LMP_WETGRAN_PAIR_WALK_H
 
 #include "atom.h"
+#include "comm.h"
 #include "compute.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "pair_hybrid.h"
 #include "pair_wetgran.h"
+#include "wetgran_mechanisms.h"
 
 #include <cmath>
 
@@ -39,12 +43,15 @@ namespace Wetgran {
     bool tally_j = true;
   };
 
-  // The pair style the analysis computes read, or an error naming the compute.
+  // The pair style the analysis computes read: pair_style wetgran, or the one wetgran
+  // sub-style of pair hybrid or hybrid/overlay; else an error naming the compute.
   inline PairWetgran *analysis_pair(LAMMPS *lmp, const char *style)
   {
-    auto *pair = dynamic_cast<PairWetgran *>(lmp->force->pair_match("wetgran", 1));
+    auto *pair = dynamic_cast<PairWetgran *>(lmp->force->pair_match("wetgran", 1, 0));
     if (!pair)
-      lmp->error->all(FLERR, "Compute {} requires pair_style wetgran (not as a hybrid sub-style)",
+      lmp->error->all(FLERR,
+                      "Compute {} requires pair_style wetgran, alone or as the only wetgran "
+                      "sub-style of pair_style hybrid or hybrid/overlay",
                       style);
     if (!lmp->atom->radius_flag)
       lmp->error->all(FLERR, "Compute {} requires atom attribute radius", style);
@@ -55,19 +62,70 @@ namespace Wetgran {
   }
 
   // The occasional half list of an analysis compute, requested with the flags of the pair's
-  // own request (size, history) so that it becomes a copy of the pair's list: then each pair
-  // is visited on the rank where the pair keeps its history, which pair_forces() reads. (A
-  // list built later from moved atoms could, with newton on, give an owned/ghost pair to the
-  // other rank.)
-  inline NeighRequest *request_pair_list(LAMMPS *lmp, Compute *compute, int id = 0)
+  // own request (size, history, and under pair hybrid the type pairs the sub-style skips) so
+  // that it becomes a copy of the pair's list: then each pair is visited on the rank where
+  // the pair keeps its history, which pair_forces() reads, and only the type pairs the pair
+  // computes are visited. (A list built later from moved atoms could, with newton on, give an
+  // owned/ghost pair to the other rank.)
+  inline NeighRequest *request_pair_list(LAMMPS *lmp, Compute *compute, PairWetgran *pair,
+                                         int id = 0)
   {
     int flags = NeighConst::REQ_OCCASIONAL;
-    auto *pair_request = lmp->neighbor->find_request(lmp->force->pair);
+    const NeighRequest *pair_request = lmp->neighbor->find_request(pair);
     if (pair_request && pair_request->get_size()) flags |= NeighConst::REQ_SIZE;
     if (lmp->modify->get_fix_by_id(PairWetgran::HISTORY_FIX_ID)) flags |= NeighConst::REQ_HISTORY;
     auto *req = lmp->neighbor->add_request(compute, flags);
     req->set_id(id);
+    // under pair hybrid: the type pairs of the wetgran sub-style only, the skip flags that
+    // PairHybrid::init_style() gave the sub-style's own request (after init_one() the map
+    // also holds the mixed type pairs)
+    auto *hybrid = dynamic_cast<PairHybrid *>(lmp->force->pair);
+    if (hybrid) {
+      const int ntypes = lmp->atom->ntypes;
+      auto *iskip = new int[ntypes + 1];
+      int **ijskip;
+      lmp->memory->create(ijskip, ntypes + 1, ntypes + 1, "wetgran:ijskip");
+      char name[] = "wetgran";
+      bool skip = false;
+      for (int j = 0; j <= ntypes; j++) ijskip[0][j] = 0;
+      iskip[0] = 0;
+      for (int i = 1; i <= ntypes; i++) {
+        ijskip[i][0] = 0;
+        iskip[i] = 1;
+        for (int j = 1; j <= ntypes; j++) {
+          ijskip[i][j] = hybrid->check_ijtype(i, j, name) ? 0 : 1;
+          if (ijskip[i][j])
+            skip = true;
+          else
+            iskip[i] = 0;
+        }
+      }
+      if (skip) {
+        req->set_skip(iskip, ijskip);    // the request frees them
+      } else {
+        delete[] iskip;
+        lmp->memory->destroy(ijskip);
+      }
+    }
     return req;
+  }
+
+  // After a walk, on all ranks: `missing` pairs of this rank had history that pair_forces()
+  // did not find (their forces then came from an empty history). Warns on rank 0, once per
+  // compute instance (`warned`), when the sum over the ranks is not zero.
+  inline void report_missing_history(LAMMPS *lmp, const char *style, const char *id, bigint missing,
+                                     bool &warned)
+  {
+    bigint total = 0;
+    MPI_Allreduce(&missing, &total, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
+    if (total == 0 || warned) return;
+    warned = true;
+    if (lmp->comm->me == 0)
+      lmp->error->warning(FLERR,
+                          "Compute {} {}: the pair history of {} pair(s) was not found on the "
+                          "rank that visited them; their forces were evaluated without history "
+                          "(warned once)",
+                          style, id, total);
   }
 
   // Largest gap h = r - R_i - R_j at which the pair can exert a force: its rupture distance
@@ -76,6 +134,12 @@ namespace Wetgran {
   {
     if (!p.bridge.wet) return 0.0;
     return rupture_distance(p.bridge, ri, rj, meniscus_volume(p.bridge, ri, rj));
+  }
+
+  // The pair can exert a force: in contact (h <= 0, MODEL 1) or within its interaction range
+  inline bool within_reach(const PairParams &p, double ri, double rj, double gap)
+  {
+    return in_contact(gap) || gap <= interaction_range(p, ri, rj);
   }
 
   // Calls visit(const PairSample &) for every pair of the list with both grains in the group

@@ -92,6 +92,22 @@ TEST(Clusters, PlanarRingAndGroup)
   EXPECT_EQ(labels, (std::vector<double>{1, 1, 1, 0, 5, 5, 5, 5, 5, 0, 1, 1}));
 }
 
+TEST(Clusters, PairAtExactlyZeroGapIsLinkedByContact)
+{
+  // h = 0 exactly is a contact (MODEL 1): one cluster of two also with links contacts
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    touching_pair(s, "normal hertz E 1e4 nu 0.3", newton,
+                  "compute kc all wetgran/clusters links contacts");
+    const auto v = global_vector(s, "kc");
+    EXPECT_DOUBLE_EQ(v[N_CLUSTERS], 1);
+    EXPECT_DOUBLE_EQ(v[LARGEST], 2);
+    EXPECT_DOUBLE_EQ(v[ISOLATED], 0);
+    EXPECT_EQ(per_atom(s, "kc", -1), (std::vector<double>{1, 1}));
+  }
+}
+
 TEST(Clusters, Errors)
 {
   const auto msg = error_message([](Sim &s) {

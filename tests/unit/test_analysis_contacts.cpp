@@ -255,6 +255,36 @@ TEST(Contacts, BridgeOutlivesItsCreationDistance)
   EXPECT_DOUBLE_EQ(v[LIQUID], 0);
 }
 
+TEST(Contacts, PairAtExactlyZeroGapIsAContact)
+{
+  // h = 0 exactly is a contact (MODEL 1, as in the pair style): wet, it holds a bridge and
+  // F_N = -F_0 = -pi d Gamma cos(theta) (tensile); dry, F_N = 0 (zero-force contact)
+  const double f0 = PI * 1.0 * 1.0 * std::cos(20 * PI / 180);
+  for (const std::string newton : {"on", "off"}) {
+    for (const bool wet : {true, false}) {
+      SCOPED_TRACE("newton " + newton + (wet ? ", wet" : ", dry"));
+      Sim s;
+      touching_pair(s,
+                    "normal hertz E 1e4 nu 0.3" +
+                        std::string(wet ? " capillary maugis gamma 1 theta 20 volume 1e-3" : ""),
+                    newton, "compute c all wetgran/contacts");
+      const auto v = global_vector(s, "c");
+      EXPECT_DOUBLE_EQ(v[N_CONTACTS], 1);
+      EXPECT_DOUBLE_EQ(v[N_DISTANT], 0);
+      EXPECT_DOUBLE_EQ(v[Z_C], 1);
+      EXPECT_DOUBLE_EQ(v[Z_D], 0);
+      EXPECT_DOUBLE_EQ(v[Z], 1);
+      EXPECT_DOUBLE_EQ(v[Z_PLUS], 0);
+      EXPECT_DOUBLE_EQ(v[Z_MINUS], wet ? 1 : 0);
+      EXPECT_DOUBLE_EQ(v[Z_ZERO], wet ? 0 : 1);
+      EXPECT_DOUBLE_EQ(v[N_BRIDGES], wet ? 1 : 0);
+      EXPECT_DOUBLE_EQ(v[Z_RUPTURE], 1);
+      EXPECT_NEAR(v[MEAN_FN], wet ? -f0 : 0.0, 1e-12 * f0);
+      EXPECT_EQ(per_atom(s, "c", 0), (std::vector<double>{1, 1}));
+    }
+  }
+}
+
 TEST(Contacts, DryGrainsHaveNoBridges)
 {
   Sim s;

@@ -70,6 +70,23 @@ inline std::vector<Grain> ring(int n)
   return grains;
 }
 
+// Two grains of diameter 1 at distance 1 along x in lj units: every number exact, so that
+// the gap is exactly h = 0, a contact (MODEL 1). `coeff` follows "pair_coeff * *", `extra`
+// (e.g. the computes) comes before `run 0`.
+inline void touching_pair(Sim &s, const std::string &coeff, const std::string &newton,
+                          const std::string &extra)
+{
+  s.cmds("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n"
+         "comm_modify vel yes\nnewton " +
+         newton +
+         "\nregion box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
+         "create_atoms 1 single 0 0 0 units box\ncreate_atoms 1 single 1 0 0 units box\n"
+         "set group all diameter 1\nset group all density 1\npair_style wetgran\n");
+  s.cmd("pair_coeff * * " + coeff);
+  s.cmds("neighbor 0.1 bin\ntimestep 1e-4\n" + extra);
+  s.cmd("run 0 post no");
+}
+
 inline LAMMPS_NS::Compute *compute(Sim &s, const std::string &id)
 {
   return s.lmp->modify->get_compute_by_id(id);

@@ -4,6 +4,8 @@
 // answers; and a wet gas with every mechanism active, newton on and off.
 #include "test_analysis_helpers.h"
 
+#include "error.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,7 +138,11 @@ TEST(MpiAnalysis, WetGasMatchesOneRank)
       const auto c = global_vector(s, "c");
       EXPECT_GT(c[6], 0);    // contacts
       EXPECT_GT(c[8], 0);    // distant bridges
-      return outputs(s);
+      // every pair's history is found on the rank that visits it: no warning
+      const int warnings = s.lmp->error->get_numwarn();
+      auto all = outputs(s);
+      EXPECT_EQ(s.lmp->error->get_numwarn(), warnings) << "the computes warned";
+      return all;
     };
     Sim two;
     const auto reference = run(two);

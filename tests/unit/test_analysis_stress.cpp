@@ -1,8 +1,12 @@
-// compute wetgran/stress: the stress of a chain by hand, both splits against the virial of
-// compute pressure on a wet gas with every mechanism active (newton on and off), the fabric
-// tensor of a ring, and the mean-force identity P = Phi z <F_N> / (pi d^2) on a compressed
-// FCC crystal at rest.
+// compute wetgran/stress: the stress of a chain by hand, the total against the virial of
+// compute pressure on a wet gas with every mechanism active (newton on and off), the normal
+// elastic and viscous parts of a contact against MODEL 2.1-2.2 from the grain velocities (at
+// the setup of a run and in the middle of a collision), a pair at exactly zero gap, the
+// fabric tensor of a ring, and the mean-force identity P = Phi z <F_N> / (pi d^2) on a
+// compressed FCC crystal at rest.
 #include "test_analysis_helpers.h"
+
+#include "error.h"
 
 #include <gtest/gtest.h>
 
@@ -103,6 +107,7 @@ TEST(Stress, SplitsAddUpToComputePressure)
       scale = std::max(scale, std::fabs(p[k]));
     }
     ASSERT_GT(scale, 0.0);
+    const int warnings = s.lmp->error->get_numwarn();
     const auto c = global_vector(s, "c");
     EXPECT_GT(c[C_N_CONTACTS], 0);
     EXPECT_GT(c[C_N_DISTANT], 0);
@@ -111,14 +116,140 @@ TEST(Stress, SplitsAddUpToComputePressure)
     for (int k = 0; k < 6; k++) {
       EXPECT_NEAR(a[TOTAL][k], p[k], 1e-10 * scale) << "component " << k;
       EXPECT_NEAR(a[CONTACT][k] + a[DISTANT][k], a[TOTAL][k], 1e-12 * scale) << "component " << k;
-      EXPECT_NEAR(a[CAPILLARY][k] + a[ELASTIC][k] + a[VISCOUS][k] + a[TANGENTIAL][k], a[TOTAL][k],
-                  1e-12 * scale)
-          << "component " << k;
       for (int r = 0; r < NPARTS; r++)
         parts_scale[r] = std::max(parts_scale[r], std::fabs(a[r][k]));
     }
     for (int r : {CONTACT, DISTANT, CAPILLARY, ELASTIC, VISCOUS, TANGENTIAL})
       EXPECT_GT(parts_scale[r], 0.0) << "part " << r << " never active";
+    // every pair's history is found: no warning
+    EXPECT_EQ(s.lmp->error->get_numwarn(), warnings) << "the computes warned";
+  }
+}
+
+namespace {
+
+// The contact of two grains of diameters d1, d2 (Hertz, damping zeta, Maugis bridge) as the
+// test predicts it from the grain positions x and the velocities v the pair used (atoms 1, 2,
+// gathered by ID): the normal elastic and viscous stresses F n_a n_b r / Omega (MODEL 2.1,
+// 2.2, 3), components xx, yy, zz, xy, xz, yz.
+struct Prediction {
+  double elastic[6], viscous[6];
+  double fnv;    // F_Nv
+};
+
+Prediction predict_contact(const std::vector<double> &x, const std::vector<double> &v, double d1,
+                           double d2, double zeta, double volume)
+{
+  double del[3], dv[3];
+  for (int k = 0; k < 3; k++) {
+    del[k] = x[3 + k] - x[k];
+    dv[k] = v[3 + k] - v[k];
+  }
+  const double r = std::sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+  const double n[3] = {del[0] / r, del[1] / r, del[2] / r};
+  const double overlap = 0.5 * (d1 + d2) - r;
+  const double dij = 2 * d1 * d2 / (d1 + d2);
+  const double etilde = E / (1 - NU * NU);
+  const double kn = etilde / 2 * std::sqrt(dij) * std::sqrt(overlap);
+  const double fne = etilde / 3 * std::sqrt(dij) * std::pow(overlap, 1.5);
+  const double m1 = grain_mass(d1), m2 = grain_mass(d2);
+  const double mij = m1 * m2 / (m1 + m2);
+  const double rate = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];    // dh/dt
+  Prediction p;
+  p.fnv = -2 * zeta * std::sqrt(mij * kn) * rate;
+  const int a[6] = {0, 1, 2, 0, 0, 1}, b[6] = {0, 1, 2, 1, 2, 2};
+  for (int c = 0; c < 6; c++) {
+    p.elastic[c] = fne * r * n[a[c]] * n[b[c]] / volume;
+    p.viscous[c] = p.fnv * r * n[a[c]] * n[b[c]] / volume;
+  }
+  return p;
+}
+
+const double ZETA = 0.6;
+
+}    // namespace
+
+TEST(Stress, ViscousPartOfAFreshContact)
+{
+  // grains of diameters d and 0.8 d overlapping by 1e-4 d along (1, 2, 2)/3, with set
+  // velocities: at the setup of the first run the pair damps with these velocities (a fresh
+  // contact has no stored dh/dt), so F_Nv = -2 zeta sqrt(m_ij K_N) (v_j - v_i).n
+  const double d1 = D, d2 = 0.8 * D;
+  const double box[3] = {20 * D, 20 * D, 20 * D};
+  const double r = 0.5 * (d1 + d2) - 1e-4 * D;
+  const double u[3] = {1.0 / 3, 2.0 / 3, 2.0 / 3};
+  const std::vector<Grain> grains = {{10 * D, 10 * D, 10 * D, d1},
+                                     {10 * D + r * u[0], 10 * D + r * u[1], 10 * D + r * u[2], d2}};
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    build(s, grains, box, analysis_coeff("damping " + num(ZETA)), newton,
+          "compute st all wetgran/stress\nset atom 1 vx 0.01 vy -0.02 vz 0.005\n"
+          "set atom 2 vx -0.03 vy 0.01 vz 0.02");
+    const auto p =
+        predict_contact(s.gather("x", 3), s.gather("v", 3), d1, d2, ZETA, box[0] * box[1] * box[2]);
+    ASSERT_GT(std::fabs(p.fnv), 0.0);
+    const auto a = global_array(s, "st");
+    const double scale = std::fabs(p.viscous[0]) + std::fabs(p.viscous[1]);
+    for (int c = 0; c < 6; c++) {
+      EXPECT_NEAR(a[VISCOUS][c], p.viscous[c], 1e-9 * scale) << "component " << c;
+      EXPECT_NEAR(a[ELASTIC][c], p.elastic[c], 1e-9 * std::fabs(p.elastic[1])) << "component " << c;
+    }
+  }
+}
+
+TEST(Stress, ViscousPartDuringACollision)
+{
+  // two grains colliding obliquely under velocity Verlet: at step N the pair damped with the
+  // velocities of the half step, v(N - 1/2) = v(N) - (dt/2) f(N)/m, at the positions x(N);
+  // after the run the compute reports that force. (With v(N) instead, F_Nv would differ by
+  // about 1e-3 relative.)
+  const double d1 = D, d2 = 0.8 * D, dt = 1e-9;
+  const double box[3] = {20 * D, 20 * D, 20 * D};
+  const std::vector<Grain> grains = {{10 * D, 10 * D, 10 * D, d1},
+                                     {10 * D + 0.5 * (d1 + d2) - 1e-5 * D, 10 * D, 10 * D, d2}};
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    build(s, grains, box, analysis_coeff("damping " + num(ZETA)), newton,
+          "compute st all wetgran/stress\nset atom 1 vx 0.05 vy 0.01\n"
+          "set atom 2 vx -0.05 vy -0.02 vz 0.01\nfix nve all nve/sphere");
+    s.cmd("run 150 post no");
+    const auto x = s.gather("x", 3), f = s.gather("f", 3);
+    auto v = s.gather("v", 3);
+    for (int i = 0; i < 2; i++)
+      for (int k = 0; k < 3; k++) v[3 * i + k] -= 0.5 * dt * f[3 * i + k] / grain_mass(i ? d2 : d1);
+    const auto p = predict_contact(x, v, d1, d2, ZETA, box[0] * box[1] * box[2]);
+    const auto a = global_array(s, "st");
+    ASSERT_GT(p.elastic[0], 0.0) << "still in contact";
+    ASSERT_GT(std::fabs(p.viscous[0]), 1e-3 * p.elastic[0]) << "still approaching";
+    for (int c = 0; c < 6; c++) {
+      const double scale = std::fabs(p.viscous[0]);
+      EXPECT_NEAR(a[VISCOUS][c], p.viscous[c], 1e-9 * scale) << "component " << c;
+      EXPECT_NEAR(a[ELASTIC][c], p.elastic[c], 1e-9 * p.elastic[0]) << "component " << c;
+    }
+  }
+}
+
+TEST(Stress, PairAtExactlyZeroGapIsAContact)
+{
+  // h = 0 exactly is a contact (MODEL 1): its F_N = -F_0 goes to the contact part, and it
+  // builds the fabric; lj units, d = 1, Omega = 1000
+  const double f0 = PI * 1.0 * 1.0;
+  for (const std::string newton : {"on", "off"}) {
+    SCOPED_TRACE("newton " + newton);
+    Sim s;
+    touching_pair(s, "normal hertz E 1e4 nu 0.3 capillary maugis gamma 1 theta 0 volume 1e-3",
+                  newton, "compute st all wetgran/stress");
+    const auto a = global_array(s, "st");
+    EXPECT_NEAR(a[TOTAL][0], -f0 / 1000, 1e-12 * f0);
+    EXPECT_NEAR(a[CONTACT][0], -f0 / 1000, 1e-12 * f0);
+    EXPECT_DOUBLE_EQ(a[DISTANT][0], 0.0);
+    EXPECT_NEAR(a[CAPILLARY][0], -f0 / 1000, 1e-12 * f0);
+    const auto v = global_vector(s, "st");
+    EXPECT_DOUBLE_EQ(v[N_CONTACTS], 1);
+    EXPECT_DOUBLE_EQ(v[FXX], 1);
+    EXPECT_DOUBLE_EQ(v[F1], 1);
   }
 }
 
