@@ -650,8 +650,9 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
       // velocity of i's contact point relative to j's (MODEL 2.4):
       // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
       // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
-      const double li = std::min(std::fabs(rsq + ri * ri - rj * rj) * 0.5 * rinv, ri);
-      const double lj = std::min(std::fabs(rsq + rj * rj - ri * ri) * 0.5 * rinv, rj);
+      const double plane = (rsq + ri * ri - rj * rj) * 0.5 * rinv;    // signed, from i
+      const double li = std::min(std::fabs(plane), ri);
+      const double lj = std::min(std::fabs(r - plane), rj);
       out.arm_i = li;
       out.arm_j = lj;
       const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
@@ -766,7 +767,7 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
       const double *n = out.n;
       double fj[3], lever[3] = {0.0, 0.0, 0.0};
       for (int k = 0; k < 3; k++) fj[k] = out.fn * n[k] + out.ft[k];
-      if (!std::isfinite(fj[0] + fj[1] + fj[2])) non_finite_force(i, j, out);
+      if (!std::isfinite(fj[0] + fj[1] + fj[2])) non_finite_force(i, j, out.overlap, out.fn);
       if constexpr (FRICTION) {
         lever[0] = out.ft[1] * n[2] - out.ft[2] * n[1];
         lever[1] = out.ft[2] * n[0] - out.ft[0] * n[2];
@@ -835,12 +836,12 @@ void PairWetgran::coincident_centres(int i, int j) const
              atom->tag[i], atom->tag[j], update->ntimestep);
 }
 
-void PairWetgran::non_finite_force(int i, int j, const PairForces &out) const
+void PairWetgran::non_finite_force(int i, int j, double overlap, double fn) const
 {
   error->one(FLERR,
              "Pair wetgran: non-finite force between atoms {} and {} at step {} (overlap {}, "
              "normal force {}); the time step is likely too large for the contact stiffness",
-             atom->tag[i], atom->tag[j], update->ntimestep, out.overlap, out.fn);
+             atom->tag[i], atom->tag[j], update->ntimestep, overlap, fn);
 }
 
 /* ----------------------------------------------------------------------
@@ -856,9 +857,10 @@ void PairWetgran::setup()
 
 void PairWetgran::check_time_step()
 {
-  // lightest grain and smallest radius of each type present
+  // lightest grain and smallest radius of each type present (`none` where there is none)
   const int ntypes = atom->ntypes;
-  std::vector<double> local(2 * (ntypes + 1), NO_RADIUS), lightest(2 * (ntypes + 1));
+  const double none = std::numeric_limits<double>::max();
+  std::vector<double> local(2 * (ntypes + 1), none), lightest(2 * (ntypes + 1));
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
     local[2 * t] = std::min(local[2 * t], atom->rmass[i]);
@@ -876,7 +878,7 @@ void PairWetgran::check_time_step()
   for (int i = 1; i <= ntypes; i++) {
     for (int j = i; j <= ntypes; j++) {
       const double mi = lightest[2 * i], mj = lightest[2 * j];
-      if (mi == NO_RADIUS || mj == NO_RADIUS) continue;
+      if (mi == none || mj == none) continue;
       const double ri = lightest[2 * i + 1], rj = lightest[2 * j + 1];
       const PairParams &p = params[i * nt + j];
       const double dij = 4.0 * ri * rj / (ri + rj);

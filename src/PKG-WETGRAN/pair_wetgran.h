@@ -116,7 +116,7 @@ class PairWetgran : public Pair {
   void update_history_fix();
   void check_time_step();
   [[noreturn]] void coincident_centres(int, int) const;
-  [[noreturn]] void non_finite_force(int, int, const Wetgran::PairForces &) const;
+  [[noreturn]] void non_finite_force(int, int, double, double) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void eval(int, int);
