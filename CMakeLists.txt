@@ -19,6 +19,18 @@ set(LAMMPS_SOURCE_DIR "" CACHE PATH "The src/ folder of a LAMMPS source tree")
 set(LAMMPS_BINARY_DIR "" CACHE PATH "A LAMMPS build without WETGRAN (lmp, liblammps) the tests load the plugin into")
 option(WETGRAN_BUILD_LMP "Also build build/lmp: LAMMPS with WETGRAN compiled in" ON)
 option(WETGRAN_TESTS "Build the test suite" ON)
+# tools/sanitize.sh, doc/sanitizers.md: the WETGRAN sources (plugin and compiled in) and the
+# unit tests get these flags; the LAMMPS sources stay as they are, but every binary holding
+# WETGRAN code links the sanitizer runtimes
+option(WETGRAN_SANITIZE "Build WETGRAN and its tests with AddressSanitizer + UBSan" OFF)
+set(WETGRAN_SANITIZE_FLAGS
+  "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  CACHE STRING "Compile and link flags of WETGRAN_SANITIZE=ON")
+set(WETGRAN_SANITIZE_OPTIONS "")
+if(WETGRAN_SANITIZE)
+  separate_arguments(WETGRAN_SANITIZE_OPTIONS UNIX_COMMAND "${WETGRAN_SANITIZE_FLAGS}")
+  message(STATUS "WETGRAN sanitizers: ${WETGRAN_SANITIZE_FLAGS} (WETGRAN sources and tests)")
+endif()
 
 if(NOT LAMMPS_SOURCE_DIR OR NOT EXISTS "${LAMMPS_SOURCE_DIR}/version.h")
   message(FATAL_ERROR "Set LAMMPS_SOURCE_DIR to the src/ folder of a LAMMPS tree "
@@ -66,6 +78,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(wetgranplugin PRIVATE Eigen3::Eigen)
 set_target_properties(wetgranplugin PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(WETGRAN_SANITIZE)
+  target_compile_options(wetgranplugin PRIVATE ${WETGRAN_SANITIZE_OPTIONS} -g)
+  target_link_options(wetgranplugin PRIVATE ${WETGRAN_SANITIZE_OPTIONS})
+endif()
 
 # --- LAMMPS with WETGRAN compiled in ------------------------------------------
 if(WETGRAN_BUILD_LMP)

@@ -18,5 +18,14 @@ target_include_directories(lammps PRIVATE ${WETGRAN_PACKAGE_DIR} ${WETGRAN_PACKA
 GenerateStyleHeaders(${CMAKE_BINARY_DIR}/lammps/styles)
 GeneratePackagesHeaders(${CMAKE_BINARY_DIR}/lammps/styles)
 
+if(WETGRAN_SANITIZE)
+  # only the WETGRAN sources of the `lammps` target (source properties live in the directory
+  # that made the target); liblammps and everything linking it (lmp, the unit tests) link
+  # the sanitizer runtimes
+  set_source_files_properties(${WETGRAN_SOURCES} TARGET_DIRECTORY lammps PROPERTIES
+    COMPILE_OPTIONS "${WETGRAN_SANITIZE_OPTIONS};-g")
+  target_link_options(lammps PUBLIC ${WETGRAN_SANITIZE_OPTIONS})
+endif()
+
 set_target_properties(lmp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set_target_properties(lammps PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

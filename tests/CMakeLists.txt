@@ -21,6 +21,10 @@ target_include_directories(wetgran_unit_tests PRIVATE ${LAMMPS_SOURCE_DIR} ${WET
 target_compile_definitions(wetgran_unit_tests PRIVATE LAMMPS_SMALLBIG ${WETGRAN_DEFINITIONS}
   WETGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(wetgran_unit_tests PRIVATE lammps GTest::gtest MPI::MPI_CXX)
+if(WETGRAN_SANITIZE)
+  target_compile_options(wetgran_unit_tests PRIVATE ${WETGRAN_SANITIZE_OPTIONS} -g)
+  target_link_options(wetgran_unit_tests PRIVATE ${WETGRAN_SANITIZE_OPTIONS})
+endif()
 
 include(GoogleTest)
 gtest_discover_tests(wetgran_unit_tests
@@ -38,6 +42,27 @@ set_tests_properties(mpi.two_ranks PROPERTIES ENVIRONMENT "${WETGRAN_TEST_ENV}" 
 set(WETGRAN_STOCK_LMP "")
 if(LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/lmp)
   set(WETGRAN_STOCK_LMP ${LAMMPS_BINARY_DIR}/lmp)
+endif()
+# WETGRAN_SANITIZE: the sanitized plugin needs the ASan runtime loaded first, which the
+# unsanitized stock lmp does not do; the plugin tests run it through a wrapper that preloads
+# the runtimes (doc/sanitizers.md)
+if(WETGRAN_SANITIZE AND WETGRAN_STOCK_LMP)
+  set(_preload "")
+  foreach(_runtime libasan.so libubsan.so)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${_runtime}
+      OUTPUT_VARIABLE _path OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${_path}" OR NOT EXISTS "${_path}")
+      message(FATAL_ERROR "WETGRAN_SANITIZE: ${CMAKE_CXX_COMPILER} does not know ${_runtime}")
+    endif()
+    string(APPEND _preload " ${_path}")
+  endforeach()
+  string(STRIP "${_preload}" _preload)
+  file(WRITE ${CMAKE_BINARY_DIR}/stock-lmp-sanitize
+    "#!/bin/sh\n# the stock LAMMPS with the sanitizer runtimes preloaded (WETGRAN_SANITIZE)\n"
+    "LD_PRELOAD=\"${_preload}\${LD_PRELOAD:+ \$LD_PRELOAD}\" exec ${WETGRAN_STOCK_LMP} \"\$@\"\n")
+  file(CHMOD ${CMAKE_BINARY_DIR}/stock-lmp-sanitize PERMISSIONS OWNER_READ OWNER_WRITE
+    OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(WETGRAN_STOCK_LMP ${CMAKE_BINARY_DIR}/stock-lmp-sanitize)
 endif()
 file(GLOB WETGRAN_EXAMPLE_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/examples/*)
 foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
