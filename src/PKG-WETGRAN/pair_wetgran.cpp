@@ -27,7 +27,8 @@
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::Wetgran;
 
-static constexpr int SINGLE_VALUES = 8;    // F_N, F_Ne, F_cap, |F_T|, h, bridge, |Gamma_R|, |Gamma_P|
+// single() extras: F_N, F_Ne, F_cap, |F_T|, h, bridge, |Gamma_R|, |Gamma_P|
+static constexpr int SINGLE_VALUES = 8;
 static constexpr int RADIUS_SAMPLES = 9;    // radii sampled per type when bounding D_r
 
 static constexpr double NO_RADIUS = std::numeric_limits<double>::max();    // no grain of a type
@@ -46,11 +47,11 @@ static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX
 
 PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
-    check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
-    normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
-    rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
-    smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
-    cell_strain_rate(nullptr), neighprev(0)
+    check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), surface_tension(nullptr),
+    damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr), normal_law(NormalLaw::UNSET),
+    capillary_law(CapillaryLaw::NONE), friction_on(false), rpr_on(false), damping_on(false),
+    stored_rates_valid(false), reuse_rates(false), smallest_radius(0.0), warned_long_bridge(false),
+    fix_history(nullptr), cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
@@ -380,7 +381,8 @@ void PairWetgran::update_history_fix()
   if (history && history_signature != wanted) {
     const std::vector<int> source = layout.source_of(HistoryLayout::parse(history_signature));
     fix_history->relayout(layout.total(), source);
-    if (layout.gap_rate != HistoryLayout::ABSENT && source[layout.gap_rate] == HistoryLayout::ABSENT)
+    if (layout.gap_rate != HistoryLayout::ABSENT &&
+        source[layout.gap_rate] == HistoryLayout::ABSENT)
       stored_rates_valid = false;
   }
   if (!history && fix_history) {
@@ -476,7 +478,8 @@ double PairWetgran::init_one(int i, int j)
 
   if (c.normal == NormalLaw::HERTZ) {
     // E is given in pressure units; force/area = pressure / nktv2p in every unit system
-    const double etilde = c.youngs_modulus / force->nktv2p / (1.0 - c.poisson_ratio * c.poisson_ratio);
+    const double etilde =
+        c.youngs_modulus / force->nktv2p / (1.0 - c.poisson_ratio * c.poisson_ratio);
     p.hertz = etilde / 3.0;
     // MODEL 2.4: K_T = (2 - 2 nu)/(2 - nu) K_N unless ktratio is given
     p.kt_ratio = c.kt_mode == TangentialStiffness::RATIO
@@ -572,8 +575,10 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   double volume = 0.0;
   if constexpr (WET) {
     bridged = hist[layout.bridge] != 0.0;
-    if (!p.bridge.wet) bridged = false;
-    else if (!bridged && gap <= p.bridge.creation) bridged = true;
+    if (!p.bridge.wet)
+      bridged = false;
+    else if (!bridged && gap <= p.bridge.creation)
+      bridged = true;
     // the volume enters the force beyond contact, and every Soulie force
     if (bridged && (gap > 0.0 || CAPILLARY == CapillaryLaw::SOULIE))
       volume = meniscus_volume(p.bridge, ri, rj);
@@ -602,8 +607,8 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   if (contact) {
     overlap = -gap;
     out.overlap = overlap;
-    const Elastic e =
-        NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap) : linear_normal(p.kn, overlap);
+    const Elastic e = NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap)
+                                                 : linear_normal(p.kn, overlap);
     out.fne = e.force;
     kn = e.stiffness;
     out.fn = e.force;
@@ -855,7 +860,7 @@ void PairWetgran::setup()
   if (check_overlap > 0.0 && update->nsteps > 0) check_time_step();
 }
 
-void PairWetgran::check_time_step()
+double PairWetgran::critical_time_step(int &ci, int &cj) const
 {
   // lightest grain and smallest radius of each type present (`none` where there is none)
   const int ntypes = atom->ntypes;
@@ -872,8 +877,9 @@ void PairWetgran::check_time_step()
   // viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
   // masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
   // K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j).
-  double critical = std::numeric_limits<double>::max();
-  int ci = 0, cj = 0;
+  double critical = none;
+  ci = cj = 0;
+  const double overlap = check_overlap > 0.0 ? check_overlap : CHECK_OVERLAP;
   const int nt = ntypes + 1;
   for (int i = 1; i <= ntypes; i++) {
     for (int j = i; j <= ntypes; j++) {
@@ -884,7 +890,7 @@ void PairWetgran::check_time_step()
       const double dij = 4.0 * ri * rj / (ri + rj);
       const double meff = mi * mj / (mi + mj);
       const double kn = normal_law == NormalLaw::HERTZ
-          ? hertz_normal(p.hertz, dij, check_overlap * dij).stiffness
+          ? hertz_normal(p.hertz, dij, overlap * dij).stiffness
           : p.kn;
       const double zeta = p.damping;
       double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
@@ -895,8 +901,7 @@ void PairWetgran::check_time_step()
         dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
       }
       const double k_rotation = std::max(p.k_roll, p.k_pivot);
-      if (k_rotation > 0.0)
-        dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
+      if (k_rotation > 0.0) dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
       if (dt < critical) {
         critical = dt;
         ci = i;
@@ -904,6 +909,13 @@ void PairWetgran::check_time_step()
       }
     }
   }
+  return critical;
+}
+
+void PairWetgran::check_time_step()
+{
+  int ci = 0, cj = 0;
+  const double critical = critical_time_step(ci, cj);
   if (ci == 0) return;    // no grains yet (fix pour)
 
   const double ratio = update->dt / critical;

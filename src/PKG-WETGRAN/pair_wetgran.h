@@ -57,11 +57,11 @@ namespace Wetgran {
 
   // What one pair exerts, as computed by the kernel and reported by single().
   struct PairForces {
-    double fn = 0.0;      // total normal force F_N (positive = repulsive)
-    double fne = 0.0;     // elastic normal force F_Ne
-    double fcap = 0.0;    // capillary force F_cap (<= 0)
-    double overlap = 0.0;    // -h in contact, else 0
-    double arm_i = 0.0, arm_j = 0.0;    // lever arms of F_T: centres to the contact plane
+    double fn = 0.0;                       // total normal force F_N (positive = repulsive)
+    double fne = 0.0;                      // elastic normal force F_Ne
+    double fcap = 0.0;                     // capillary force F_cap (<= 0)
+    double overlap = 0.0;                  // -h in contact, else 0
+    double arm_i = 0.0, arm_j = 0.0;       // lever arms of F_T: centres to the contact plane
     double n[3] = {0.0, 0.0, 0.0};         // unit vector from i to j
     double ft[3] = {0.0, 0.0, 0.0};        // tangential force on j
     double moment[3] = {0.0, 0.0, 0.0};    // rolling + pivoting moment on j
@@ -106,6 +106,14 @@ class PairWetgran : public Pair {
     return params[itype * (atom->ntypes + 1) + jtype];
   }
 
+  Wetgran::CapillaryLaw capillary() const
+  {
+    return capillary_law;
+  }
+  // Critical time step of the stiffest contact among the grains present (doc: "Time step"),
+  // and the type pair it belongs to; the largest double when there are no grains. Collective.
+  double critical_time_step(int &itype, int &jtype) const;
+
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 
  protected:
@@ -141,15 +149,15 @@ class PairWetgran : public Pair {
   ComputeKernel compute_kernel;
   SingleKernel single_kernel;
 
-  double cutoff_user;    // pair_style cutoff, 0 = derived from radii and D_r
-  double check_overlap;    // overlap/d_ij at which the time step check takes the Hertz K_N
+  double cutoff_user;             // pair_style cutoff, 0 = derived from radii and D_r
+  double check_overlap;           // overlap/d_ij at which the time step check takes the Hertz K_N
   double critical_dt_reported;    // the last critical time step written to the log
 
-  std::vector<Wetgran::Coeff> coeffs;        // [i*(ntypes+1)+j], as given by pair_coeff
-  std::vector<Wetgran::PairParams> params;   // [i*(ntypes+1)+j], derived in init_one
-  double **surface_tension;                  // Gamma per type pair (fix adapt: "gamma")
-  double **damping_ratio;                    // zeta per type pair (fix adapt: "damping")
-  double **friction_coeff;                   // mu per type pair (fix adapt: "mu")
+  std::vector<Wetgran::Coeff> coeffs;         // [i*(ntypes+1)+j], as given by pair_coeff
+  std::vector<Wetgran::PairParams> params;    // [i*(ntypes+1)+j], derived in init_one
+  double **surface_tension;                   // Gamma per type pair (fix adapt: "gamma")
+  double **damping_ratio;                     // zeta per type pair (fix adapt: "damping")
+  double **friction_coeff;                    // mu per type pair (fix adapt: "mu")
   double **cut;
 
   Wetgran::NormalLaw normal_law;
@@ -158,16 +166,16 @@ class PairWetgran : public Pair {
   Wetgran::HistoryLayout layout;
   std::string restart_layout;       // history layout stored in the restart file, if any
   std::string history_signature;    // layout of the values the history fix holds
-  bool stored_rates_valid;    // the history holds the dh/dt of the last step of a run
-  bool reuse_rates;           // this setup reuses them (velocities unchanged since)
+  bool stored_rates_valid;          // the history holds the dh/dt of the last step of a run
+  bool reuse_rates;                 // this setup reuses them (velocities unchanged since)
 
   std::vector<double> minrad, maxrad;    // radius range of each type
   double smallest_radius;                // over all grains (scaled meniscus volume)
   bool warned_long_bridge;               // D_r > R was reported
 
   class FixWetgranHistory *fix_history;
-  const double *cell_strain_rate;    // (dL/dt)/L of fix wetgran/cell per axis, or null
-  int neighprev;                      // pair_forces(): where the last partner was found
+  const double *cell_strain_rate;        // (dL/dt)/L of fix wetgran/cell per axis, or null
+  int neighprev;                         // pair_forces(): where the last partner was found
   std::vector<double> history_buffer;    // pair_forces(): the history of one pair
 };
 

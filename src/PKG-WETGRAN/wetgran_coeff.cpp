@@ -18,8 +18,8 @@ using MathConst::DEG2RAD;
 // a contact angle below this many degrees, other than 0, was probably given in radians
 static constexpr double RADIAN_LIKE_DEGREES = 2.0;
 
-static constexpr const char *GROUPS[] = {"normal",   "damping",  "friction",
-                                         "rolling",  "pivoting", "capillary"};
+static constexpr const char *GROUPS[] = {"normal",  "damping",  "friction",
+                                         "rolling", "pivoting", "capillary"};
 
 bool Wetgran::is_group_keyword(const std::string &word)
 {
@@ -33,7 +33,8 @@ class Reader {
  public:
   Reader(const std::vector<std::string> &words, size_t first, const std::string &where,
          Error *error) :
-      words(words), pos(first), where(where), error(error)
+      words(words),
+      pos(first), where(where), error(error)
   {
   }
 
@@ -218,8 +219,7 @@ void parse_capillary(Reader &in, Coeff &c)
       c.contact_angle = degrees * DEG2RAD;
       have_theta = true;
       if (degrees > 0.0 && degrees < RADIAN_LIKE_DEGREES)
-        in.warn(fmt::format("'{} theta' is in degrees; {} looks like radians", group,
-                                      degrees));
+        in.warn(fmt::format("'{} theta' is in degrees; {} looks like radians", group, degrees));
     } else if (key == "volume") {
       c.volume = in.number(group, key);
       if (c.volume <= 0.0) in.fail(fmt::format("'{} volume' must be > 0, got {}", group, c.volume));
@@ -236,8 +236,8 @@ void parse_capillary(Reader &in, Coeff &c)
         c.rupture = RuptureRule::VALUE;
         c.rupture_distance = in.number(group, key);
         if (c.rupture_distance <= 0.0)
-          in.fail(fmt::format("'{} rupture' distance must be > 0, got {}", group,
-                              c.rupture_distance));
+          in.fail(
+              fmt::format("'{} rupture' distance must be > 0, got {}", group, c.rupture_distance));
       } else {
         const std::string rule = in.next_word("rule after 'rupture'");
         if (rule == "willett")

@@ -58,8 +58,8 @@ namespace Wetgran {
     bool scaled_volume = false;
     double scaled_rmin = 0.0;    // R_min of the scaling; 0 = smallest radius present
     RuptureRule rupture = RuptureRule::WILLETT;
-    double rupture_distance = 0.0;    // D_r when rupture = VALUE
-    double creation_distance = 0.0;   // D_c
+    double rupture_distance = 0.0;     // D_r when rupture = VALUE
+    double creation_distance = 0.0;    // D_c
 
     bool rpr() const { return rolling || pivoting; }
   };
