@@ -1,0 +1,121 @@
+// compute wetgran/scales: F_0, P_unit, D_r, the separation energy W, V* and the critical time
+// step against closed forms and integrals computed in the test.
+#include "wetgran_fixture.h"
+
+#include <gtest/gtest.h>
+
+using namespace wetgran_test;
+
+namespace {
+
+std::vector<double> scales(Sim &s)
+{
+  s.cmd("compute sc all wetgran/scales");
+  s.cmd("run 0");
+  std::vector<double> v;
+  for (int k = 1; k <= 9; k++) v.push_back(s.eval("c_sc[" + std::to_string(k) + "]"));
+  return v;
+}
+
+}    // namespace
+
+TEST(Scales, MaugisSeparationEnergyHasItsClosedForm)
+{
+  // MODEL 2.3: W = k F_0 V^(1/3), k = 1 + sqrt(4 V^(1/3)/(pi d)) - sqrt(1 + 4 V^(1/3)/(pi d))
+  for (const double theta : {0.0, 30.0}) {
+    Sim s;
+    two_grains(s, D, D, 1e-3 * D,
+               "normal hertz E 70e9 nu 0.3 capillary maugis gamma " + num(GAMMA) + " theta " +
+                   num(theta) + " volume " + num(VM));
+    const auto v = scales(s);
+    const double f0 = PI * D * GAMMA * std::cos(theta * PI / 180);
+    const double c = std::cbrt(VM);
+    const double k = 1 + std::sqrt(4 * c / (PI * D)) - std::sqrt(1 + 4 * c / (PI * D));
+    EXPECT_NEAR(v[0], f0, 1e-12 * f0);
+    EXPECT_NEAR(v[1], f0 / (D * D), 1e-12 * f0 / (D * D));
+    EXPECT_NEAR(v[2], c, 1e-12 * c) << "Willett rupture distance V^(1/3)";
+    EXPECT_NEAR(v[3], k * f0 * c, 1e-10 * k * f0 * c);
+    EXPECT_NEAR(v[4], std::sqrt(k * f0 * c / grain_mass(D)), 1e-10 * v[4]);
+    EXPECT_NEAR(v[5], D, 1e-15);
+    EXPECT_NEAR(v[7], grain_mass(D), 1e-12 * grain_mass(D));
+  }
+}
+
+TEST(Scales, SoulieSeparationEnergyMatchesTheIntegral)
+{
+  // the Soulie law integrated in the test with the midpoint rule, Lian rupture
+  const double theta = 20.0 * PI / 180, r = D / 2;
+  Sim s;
+  two_grains(s, D, D, 1e-3 * D,
+             "normal hertz E 70e9 nu 0.3 capillary soulie gamma " + num(GAMMA) +
+                 " theta 20 volume " + num(VM) + " rupture lian");
+  const auto v = scales(s);
+  const double vstar = VM / (r * r * r), lnv = std::log(vstar);
+  const double a = -1.1 * std::pow(vstar, -0.53);
+  const double b = (-0.148 * lnv - 0.96) * theta * theta - 0.0082 * lnv + 0.48;
+  const double c = 0.0018 * lnv + 0.078;
+  const double dr = (1 + theta / 2) * std::cbrt(VM);
+  const int n = 200000;
+  double w = 0;
+  for (int k = 0; k < n; k++) {
+    const double h = (k + 0.5) * dr / n;
+    w += PI * GAMMA * r * (c + std::exp(a * h / r + b)) * dr / n;
+  }
+  EXPECT_NEAR(v[2], dr, 1e-12 * dr);
+  EXPECT_NEAR(v[3], w, 1e-8 * w);
+}
+
+TEST(Scales, PolydisperseMeansAndCriticalStep)
+{
+  // grains of diameters D and 2D, linear undamped frictionless contacts: P_unit = F_0/<d^2>
+  // with F_0 = pi <d> Gamma; the critical step 2 sqrt(m_ij/K_N) of the lightest pair (two
+  // small grains)
+  const double kn = 4e11 * D;
+  Sim s;
+  two_grains(s, D, 2 * D, 1e-3 * D,
+             "normal linear kn " + num(kn) + " damping 0 capillary maugis gamma " + num(GAMMA) +
+                 " theta 0 volume " + num(VM));
+  const auto v = scales(s);
+  const double dmean = 1.5 * D, d2 = 2.5 * D * D;
+  const double mmean = 0.5 * (grain_mass(D) + grain_mass(2 * D));
+  EXPECT_NEAR(v[0], PI * dmean * GAMMA, 1e-12 * v[0]);
+  EXPECT_NEAR(v[1], PI * dmean * GAMMA / d2, 1e-12 * v[1]);
+  EXPECT_NEAR(v[5], dmean, 1e-12 * dmean);
+  EXPECT_NEAR(v[6], d2, 1e-12 * d2);
+  EXPECT_NEAR(v[7], mmean, 1e-12 * mmean);
+  EXPECT_NEAR(v[4], std::sqrt(v[3] / mmean), 1e-12 * v[4]);
+  const double dtc = 2 * std::sqrt(grain_mass(D) / 2 / kn);
+  EXPECT_NEAR(v[8], dtc, 1e-12 * dtc);
+}
+
+TEST(Scales, DryGrainsHaveNoCapillaryScales)
+{
+  Sim s;
+  two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
+  const auto v = scales(s);
+  EXPECT_EQ(v[0], 0.0);
+  EXPECT_EQ(v[3], 0.0);
+  EXPECT_GT(v[8], 0.0);
+}
+
+TEST(Scales, Errors)
+{
+  auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
+    s.cmd("compute sc all wetgran/scales types 1 3");
+  });
+  EXPECT_NE(msg.find("'types' 1 3 must be in [1, 2]"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
+    s.cmd("compute sc all wetgran/scales size 1");
+  });
+  EXPECT_NE(msg.find("unknown keyword 'size'"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
+    s.cmd("pair_style zero 1e-4");
+    s.cmd("pair_coeff * *");
+    s.cmd("compute sc all wetgran/scales");
+    s.cmd("run 0");
+  });
+  EXPECT_NE(msg.find("requires pair_style wetgran"), std::string::npos) << msg;
+}
