@@ -1,6 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    WETGRAN - wet granular materials for LAMMPS
-   compute wetgran/equilibrium: the equilibrium criteria of MODEL.md 4.
+   compute wetgran/equilibrium: the equilibrium criteria of MODEL.md 4, and optionally
+   an inertial number of the cell strain rate below a tolerance (no creep).
    See doc/compute_wetgran_equilibrium.rst.
 ------------------------------------------------------------------------- */
 
@@ -29,13 +30,16 @@ class ComputeWetgranEquilibrium : public Compute {
  private:
   // tolerances of the four criteria, relative to F_1, F_1 d, F_1/d^2, F_1 d
   double tol_force, tol_moment, tol_stress, tol_kinetic;
+  double tol_inertial;    // criterion 5, inertial number of the cell strain rate; 0 = off
   double diameter_user, f0_user, pressure_user;    // 0 = taken from grains, pair, cell
   bool rotational_energy;                          // criterion 4 counts rotation too (energy total)
   std::string cell_id;
   class FixWetgranCell *cell;
+  const double *cell_strain_rate;    // (dL_a/dt)/L_a of the cell, per axis
 
   double diameter, f0;    // reference scales in use
-  double values[6];       // ratios of the four criteria, satisfied flag, F_1
+  double mass;            // mean grain mass of the group (inertial number)
+  double values[8];       // ratios of the four criteria, satisfied flag, F_1, I ratio, I
   void evaluate();
 };
 
