@@ -151,10 +151,7 @@ TEST(Invariance, RestartContinuesExactly)
   const auto uninterrupted = state(a);
 
   Sim b;
-  b.cmd("read_restart " + file);
-  b.cmd("neighbor " + num(0.1 * D) + " bin");
-  b.cmd("neigh_modify every 1 delay 0 check yes");
-  b.cmd("fix nve all nve/sphere");
+  read_wet_gas(b, file);
   b.cmd("run 0");
   EXPECT_LT(state_difference(state(b), at_restart), 1e-12)
       << "forces and torques recomputed from the restored history";

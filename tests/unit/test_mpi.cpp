@@ -76,10 +76,7 @@ TEST(Mpi, MechanismChangeBetweenRunsTwoRanksMatchOneRank)
       s.cmd("run 700");
       s.cmd("write_restart " + file);
     } else {
-      s.cmd("read_restart " + file);
-      s.cmd("neighbor " + num(0.1 * D) + " bin");
-      s.cmd("neigh_modify every 1 delay 0 check yes");
-      s.cmd("fix nve all nve/sphere");
+      read_wet_gas(s, file);
     }
     s.cmd("run 600");
     return state(s);

@@ -220,10 +220,7 @@ TEST(Workflows, RestartAfterMechanismChangeContinuesExactly)
   const auto uninterrupted = state(a);
 
   Sim b;
-  b.cmd("read_restart " + file);
-  b.cmd("neighbor " + num(0.1 * D) + " bin");
-  b.cmd("neigh_modify every 1 delay 0 check yes");
-  b.cmd("fix nve all nve/sphere");
+  read_wet_gas(b, file);
   b.cmd("run 0");
   EXPECT_LT(state_difference(state(b), at_restart), 1e-12);
   b.cmd("run 800");
@@ -246,10 +243,7 @@ TEST(Workflows, ReadRestartThenChangeMechanisms)
   const auto uninterrupted = state(a);
 
   Sim b;
-  b.cmd("read_restart " + file);
-  b.cmd("neighbor " + num(0.1 * D) + " bin");
-  b.cmd("neigh_modify every 1 delay 0 check yes");
-  b.cmd("fix nve all nve/sphere");
+  read_wet_gas(b, file);
   b.cmd("pair_coeff * * " + dry_rolling);
   b.cmd("run 600");
   EXPECT_LT(state_difference(state(b), uninterrupted), 1e-9);

@@ -155,6 +155,14 @@ void wet_gas(Sim &s, const std::string &newton, const std::string &coeff)
   s.cmd("fix nve all nve/sphere");
 }
 
+void read_wet_gas(Sim &s, const std::string &file)
+{
+  s.cmd("read_restart " + file);
+  s.cmd("neighbor " + num(0.1 * D) + " bin");
+  s.cmd("neigh_modify every 1 delay 0 check yes");
+  s.cmd("fix nve all nve/sphere");
+}
+
 std::vector<double> state(Sim &s)
 {
   std::vector<double> all;

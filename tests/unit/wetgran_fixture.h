@@ -72,6 +72,9 @@ std::string full_physics_coeff();
 // velocities: contacts, bridges, sliding and rolling all occur within a few thousand steps.
 void wet_gas(Sim &s, const std::string &newton = "on", const std::string &coeff = "");
 
+// continue a wet_gas() run from its restart file: the settings a restart does not keep
+void read_wet_gas(Sim &s, const std::string &file);
+
 // per-atom state ordered by atom ID (x, v, omega, f, torque)
 std::vector<double> state(Sim &s);
 
