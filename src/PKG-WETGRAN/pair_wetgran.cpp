@@ -47,11 +47,12 @@ static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX
 
 PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
-    check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), surface_tension(nullptr),
-    damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr), normal_law(NormalLaw::UNSET),
-    capillary_law(CapillaryLaw::NONE), friction_on(false), rpr_on(false), damping_on(false),
-    stored_rates_valid(false), reuse_rates(false), smallest_radius(0.0), warned_long_bridge(false),
-    fix_history(nullptr), cell_strain_rate(nullptr), neighprev(0)
+    check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), time_step_checked(false),
+    surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
+    normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
+    rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
+    smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
+    cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
@@ -824,6 +825,8 @@ void PairWetgran::compute(int eflag, int vflag)
   // single()) reuse the dh/dt of the last step, unless velocities were set anew since
   if (update->setupflag)
     reuse_rates = stored_rates_valid && fix_history && fix_history->velocities_unchanged();
+  // grains inserted into an empty box (fix pour): the time step check once they exist
+  if (!time_step_checked && atom->natoms > 0) check_time_step();
   (this->*compute_kernel)(eflag, vflag);
   if (fix_history && update->setupflag == 0) {
     fix_history->history_advanced();
@@ -857,7 +860,8 @@ void PairWetgran::non_finite_force(int i, int j, double overlap, double fn) cons
 void PairWetgran::setup()
 {
   // run 0 takes no step
-  if (check_overlap > 0.0 && update->nsteps > 0) check_time_step();
+  time_step_checked = check_overlap <= 0.0 || update->nsteps == 0;
+  if (!time_step_checked) check_time_step();
 }
 
 double PairWetgran::critical_time_step(int &ci, int &cj) const
@@ -916,14 +920,18 @@ void PairWetgran::check_time_step()
 {
   int ci = 0, cj = 0;
   const double critical = critical_time_step(ci, cj);
-  if (ci == 0) return;    // no grains yet (fix pour)
+  if (ci == 0) return;    // no grains yet (fix pour): checked once they are inserted
+  time_step_checked = true;
 
   const double ratio = update->dt / critical;
+  const std::string stiffness = normal_law == NormalLaw::HERTZ
+      ? fmt::format("Hertz stiffness at overlap/d {}", check_overlap)
+      : std::string("linear stiffness");
   if (comm->me == 0 && critical != critical_dt_reported)
     utils::logmesg(lmp,
-                   "Pair wetgran: critical time step {:.6g} (types {} {}, Hertz stiffness at "
-                   "overlap/d {}); dt is {:.3g} of it\n",
-                   critical, ci, cj, check_overlap, ratio);
+                   "Pair wetgran: critical time step {:.6g} (types {} {}, {}); dt is {:.3g} of "
+                   "it\n",
+                   critical, ci, cj, stiffness, ratio);
   critical_dt_reported = critical;
   if (ratio > DT_ERROR_FRACTION)
     error->all(FLERR,
@@ -934,9 +942,9 @@ void PairWetgran::check_time_step()
   if (ratio > DT_WARN_FRACTION && comm->me == 0)
     error->warning(FLERR,
                    "Pair wetgran: time step {} exceeds the critical step {:.6g} of the stiffest "
-                   "contact (types {} {}) at overlap/d {}; the run is unstable unless overlaps "
-                   "stay smaller",
-                   update->dt, critical, ci, cj, check_overlap);
+                   "contact (types {} {}, {}); the run is unstable{}",
+                   update->dt, critical, ci, cj, stiffness,
+                   normal_law == NormalLaw::HERTZ ? " unless overlaps stay smaller" : "");
 }
 
 #ifdef WETGRAN_PAIR_HAS_RADII2CUT

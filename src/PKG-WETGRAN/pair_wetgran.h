@@ -152,6 +152,7 @@ class PairWetgran : public Pair {
   double cutoff_user;             // pair_style cutoff, 0 = derived from radii and D_r
   double check_overlap;           // overlap/d_ij at which the time step check takes the Hertz K_N
   double critical_dt_reported;    // the last critical time step written to the log
+  bool time_step_checked;         // in this run
 
   std::vector<Wetgran::Coeff> coeffs;         // [i*(ntypes+1)+j], as given by pair_coeff
   std::vector<Wetgran::PairParams> params;    // [i*(ntypes+1)+j], derived in init_one

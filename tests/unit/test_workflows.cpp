@@ -109,6 +109,19 @@ TEST(Workflows, PourIntoEmptyBoxDry)
   EXPECT_LT(largest_relative_overlap(s, 4.0), bound);
 }
 
+TEST(Workflows, PourIntoEmptyBoxChecksTheTimeStepOnceGrainsExist)
+{
+  // the critical step of two poured grains (d = 1, m = pi/6, K_T = K_N) is about 0.012
+  const auto msg = error_message([](Sim &s) {
+    pour_box(s, DRY_LJ);
+    s.cmd("region slab block -1.5 1.5 -1.5 1.5 8 18 units box");
+    s.cmd("fix ins all pour 30 1 4767 vol 0.3 10 diam one 1.0 region slab");
+    s.cmd("timestep 0.05");
+    s.cmd("run 100");
+  });
+  EXPECT_NE(msg.find("the run would be unstable"), std::string::npos) << msg;
+}
+
 TEST(Workflows, PourIntoEmptyBoxWet)
 {
   Sim s;
