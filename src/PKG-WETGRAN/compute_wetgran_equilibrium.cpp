@@ -6,6 +6,10 @@
      3. |sigma_aa - Sigma_a| per axis   < tol_stress F_1 / d^2
      4. kinetic energy per grain        < tol_kinetic F_1 d (translational; 'energy total'
       adds rotation, I = m d^2/10)
+   and, with 'inertial t_I' (off by default), on the stress-controlled axes of the cell
+     5. I = max_a |dL_a/dt| / L_a sqrt(m / (d P))   < t_I
+      (the inertial number of the cell strain rate at the prescribed pressure P; catches a
+      slow creep that criterion 3 lets pass at P* < 1, where its tolerance is t_s F_0/d^2)
    Each ratio value/limit is reported; the criterion holds when it is < 1.
 ------------------------------------------------------------------------- */
 
@@ -24,14 +28,15 @@
 
 using namespace LAMMPS_NS;
 
-static constexpr int NVALUES = 6;    // 4 ratios, satisfied flag, F_1
+static constexpr int NVALUES = 8;    // 4 ratios, satisfied flag, F_1, inertial ratio, I
 
 /* ---------------------------------------------------------------------- */
 
 ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), tol_force(1e-4), tol_moment(1e-4), tol_stress(1e-4), tol_kinetic(1e-8),
-    diameter_user(0.0), f0_user(0.0), pressure_user(-1.0), rotational_energy(false), cell(nullptr),
-    diameter(0.0), f0(0.0)
+    tol_inertial(0.0), diameter_user(0.0), f0_user(0.0), pressure_user(-1.0),
+    rotational_energy(false), cell(nullptr), cell_strain_rate(nullptr), diameter(0.0), f0(0.0),
+    mass(0.0)
 {
   scalar_flag = vector_flag = 1;
   size_vector = NVALUES;
@@ -70,6 +75,11 @@ ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char
            : key == "moment" ? tol_moment
            : key == "stress" ? tol_stress
                              : tol_kinetic) = value;
+    } else if (key == "inertial") {
+      if (value <= 0.0)
+        error->all(FLERR, "Compute wetgran/equilibrium: 'inertial' tolerance must be > 0, got {}",
+                   value);
+      tol_inertial = value;
     } else if (key == "diameter") {
       if (value <= 0.0)
         error->all(FLERR, "Compute wetgran/equilibrium: 'diameter' must be > 0, got {}", value);
@@ -85,7 +95,7 @@ ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char
     } else {
       error->all(FLERR,
                  "Compute wetgran/equilibrium: unknown keyword '{}' (expected cell, force, moment, "
-                 "stress, kinetic, energy, diameter, f0, pressure)",
+                 "stress, kinetic, inertial, energy, diameter, f0, pressure)",
                  key);
     }
     iarg += 2;
@@ -111,20 +121,31 @@ void ComputeWetgranEquilibrium::init()
                  "Compute wetgran/equilibrium: several fix wetgran/cell, choose with 'cell'");
     if (!cells.empty()) cell = dynamic_cast<FixWetgranCell *>(cells.front());
   }
-
-  // mean grain diameter of the group
-  diameter = diameter_user;
-  if (diameter == 0.0) {
-    double local[2] = {0.0, 0.0}, total[2];
-    for (int i = 0; i < atom->nlocal; i++)
-      if (atom->mask[i] & groupbit) {
-        local[0] += 2.0 * atom->radius[i];
-        local[1] += 1.0;
-      }
-    MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
-    if (total[1] == 0.0) error->all(FLERR, "Compute wetgran/equilibrium: the group is empty");
-    diameter = total[0] / total[1];
+  if (tol_inertial > 0.0 && !cell)
+    error->all(FLERR,
+               "Compute wetgran/equilibrium: 'inertial' needs a fix wetgran/cell (the strain "
+               "rate of its stress-controlled axes), and there is none");
+  cell_strain_rate = nullptr;
+  if (cell) {
+    int dim = 0;
+    cell_strain_rate = static_cast<const double *>(cell->extract("strain_rate", dim));
+    if (!cell_strain_rate || dim != 1)
+      error->all(FLERR, "Compute wetgran/equilibrium: fix {} gives no strain rate", cell->id);
   }
+
+  // mean grain diameter and mass of the group
+  double local[3] = {0.0, 0.0, 0.0}, total[3];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      local[0] += 2.0 * atom->radius[i];
+      local[1] += atom->rmass[i];
+      local[2] += 1.0;
+    }
+  MPI_Allreduce(local, total, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (total[2] == 0.0 && (diameter_user == 0.0 || tol_inertial > 0.0))
+    error->all(FLERR, "Compute wetgran/equilibrium: the group is empty");
+  diameter = diameter_user > 0.0 ? diameter_user : total[0] / total[2];
+  mass = total[2] > 0.0 ? total[1] / total[2] : 0.0;
 
   // F_0 = pi d Gamma cos(theta) of the first wet type pair of pair wetgran (alone or the one
   // wetgran sub-style of hybrid; pair_match() with exact = 1 compares names, no regex)
@@ -189,8 +210,29 @@ void ComputeWetgranEquilibrium::evaluate()
     values[2] = residual / force->nktv2p / (tol_stress * f1 / (d * d));
     values[3] = (sums[1] > 0.0 ? sums[0] / sums[1] : 0.0) / (tol_kinetic * f1 * d);
   }
-  values[4] = (values[0] < 1.0 && values[1] < 1.0 && values[2] < 1.0 && values[3] < 1.0) ? 1.0
-                                                                                         : 0.0;
+
+  // criterion 5: the inertial number I = |eps_dot| sqrt(m / (d P)) of the fastest
+  // stress-controlled axis (a fixed axis does not move); at P = 0 it is infinite unless the
+  // cell is at rest
+  double inertial = 0.0;
+  if (cell) {
+    double fastest = 0.0;
+    for (int a = 0; a < 3; a++)
+      if (cell->controlled(a)) fastest = std::max(fastest, std::fabs(cell_strain_rate[a]));
+    if (fastest > 0.0) {
+      const double stress = p / force->nktv2p;
+      inertial = (stress > 0.0 && mass > 0.0 && d > 0.0)
+          ? fastest * std::sqrt(mass / (d * stress * force->ftm2v))
+          : INFINITY;
+    }
+  }
+  values[6] = tol_inertial > 0.0 ? inertial / tol_inertial : 0.0;
+  values[7] = inertial;
+
+  values[4] = (values[0] < 1.0 && values[1] < 1.0 && values[2] < 1.0 && values[3] < 1.0 &&
+               values[6] < 1.0)
+      ? 1.0
+      : 0.0;
   values[5] = f1;
 }
 
