@@ -428,7 +428,8 @@ void FixWetgranCell::restart(char *buf)
   auto *list = (double *) buf;
   for (int a = 0; a < 3; a++) {
     length0[a] = list[a];
-    rate[a] = list[3 + a];
-    accel[a] = list[6 + a];
+    // an axis this fix keeps fixed does not move, whatever it did when the file was written
+    rate[a] = mode[a] == STRESS ? list[3 + a] : 0.0;
+    accel[a] = mode[a] == STRESS ? list[6 + a] : 0.0;
   }
 }

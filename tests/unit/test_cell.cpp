@@ -423,3 +423,33 @@ TEST(CellErrors, BadInput)
   });
   EXPECT_NE(triclinic.find("does not support triclinic"), std::string::npos) << triclinic;
 }
+
+TEST(Cell, RestartIntoFixedAxesStopsTheirMotion)
+{
+  // an isotropic compression written to a restart, continued with y and z fixed: those axes
+  // keep their lengths and have no strain rate (none in the affine pair velocities either),
+  // x goes on at the rate it had
+  const std::string file = ::testing::TempDir() + "wetgran_cell_fixed_axes.bin";
+  Sim a;
+  wet_gas(a);
+  a.cmd("fix cell all wetgran/cell iso 2e4");
+  a.cmd("run 600");
+  const double rate_x = a.eval("f_cell[4]");
+  ASSERT_NE(rate_x, 0.0);
+  ASSERT_NE(a.eval("f_cell[5]"), 0.0);
+  a.cmd("write_restart " + file);
+
+  Sim b;
+  read_wet_gas(b, file);
+  b.cmd("fix cell all wetgran/cell x stress 2e4 y fixed z fixed");
+  b.cmd("run 0");
+  EXPECT_EQ(b.eval("f_cell[4]"), rate_x);
+  EXPECT_EQ(b.eval("f_cell[5]"), 0.0);
+  EXPECT_EQ(b.eval("f_cell[6]"), 0.0);
+  const double ly = b.eval("ly"), lz = b.eval("lz");
+  b.cmd("run 100");
+  EXPECT_EQ(b.eval("ly"), ly);
+  EXPECT_EQ(b.eval("lz"), lz);
+  EXPECT_EQ(b.eval("f_cell[5]"), 0.0);
+  std::remove(file.c_str());
+}
