@@ -1,0 +1,474 @@
+#!/usr/bin/python3
+"""tools/wetgran_study.py and examples/study: the sample-name parser and the stage program
+(no LAMMPS); with WETGRAN_LMP (build/lmp): the polydisperse sampler against the d^-3 law
+(Kolmogorov-Smirnov) and on 1 and 2 ranks, short studies (32 grains, 3-6 stages:
+isotropic, isotropic with drying, oedometric) whose tables must be consistent (z = z_c +
+z_d, z_c = z_+ + z_- + z_0, e from the cell volume and the grain volume of the dump, the
+measured stress equal to the target within the tolerance of compute wetgran/equilibrium at
+every state, the pair dump against the coordination numbers), and resumption after a kill
+and after --stop-after, whose final tables must equal that of the uninterrupted run."""
+
+import csv
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import numpy as np
+
+SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
+                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+TOOLS = os.path.join(SOURCE, "tools")
+STUDY = os.path.join(SOURCE, "examples", "study")
+DRIVER = os.path.join(TOOLS, "wetgran_study.py")
+sys.path.insert(0, TOOLS)
+
+import wetgran_study as ws  # noqa: E402
+
+LMP = os.environ.get("WETGRAN_LMP", "")
+HAVE_LMP = bool(LMP) and os.path.exists(LMP)
+MPIRUN = shutil.which("mpirun")
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+ENV.pop("LAMMPS_PLUGIN_PATH", None)
+
+# the short sample: 4 x 2^3 = 32 grains, P* = 1, 1.78, 3.16 and back (5 stages); the
+# first stage does the collapse, all stages reach equilibrium in a few thousand steps
+SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "3.1622776601683795", "--no-figures"]
+TOL_STRESS = 1e-4        # default stress tolerance of compute wetgran/equilibrium
+
+
+def run_driver(args, **kw):
+    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
+                          capture_output=True, text=True, **kw)
+
+
+def read_table(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def read_dump(path):
+    """(columns, rows as float arrays) of the single snapshot of a LAMMPS text dump."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    head = next(i for i, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: BONDS")))
+    n = int(lines[lines.index(next(l for l in lines if l.startswith("ITEM: NUMBER OF"))) + 1])
+    cols = lines[head].split()[2:]
+    data = np.array([[float(v) for v in l.split()] for l in lines[head + 1:head + 1 + n]])
+    return cols, data.reshape(n, len(cols))
+
+
+class Names(unittest.TestCase):
+    def test_series_names_parse(self):
+        names = ws.series()
+        for name in ("F30V1Vm3", "F45V1Vm3", "F30V6Vm3", "F30V1Vm7", "PoV3Vm3", "F30R2V1Vm3",
+                     "F30R4V2Vm3", "F30OV1Vm3"):
+            ws.parse_name(name)
+        self.assertEqual(len(names), len(set(names)))
+        for name in names:
+            self.assertEqual(ws.parse_name(name).name, name)
+        self.assertIn("F30R4V1Vm3", names)
+        self.assertIn("F40OV1Vm3", names)
+
+    def test_values(self):
+        s = ws.parse_name("F30V1Vm3")
+        self.assertEqual((s.phi0, s.poly, s.oedo, s.rpr, s.v0, s.vm_ratio),
+                         (0.30, False, False, 0, 0.2041, 1e-3))
+        self.assertEqual(s.pmax_default, 1e4)
+        s = ws.parse_name("F45V1Vm3")
+        self.assertAlmostEqual(s.phi0, 0.45)
+        s = ws.parse_name("F30V6Vm3")
+        self.assertEqual(s.v0, 40.8248)
+        s = ws.parse_name("F30V1Vm7")
+        self.assertEqual(s.vm_ratio, 6.25e-5)
+        s = ws.parse_name("PoV3Vm3")
+        self.assertEqual((s.phi0, s.poly, s.v0, s.vm_ratio), (0.24, True, 1.2247, 1e-3))
+        s = ws.parse_name("F30R2V1Vm3")
+        self.assertEqual((s.rpr, s.mur, s.pmax_default), (2, 0.02, 1e3))
+        s = ws.parse_name("F30R4V2Vm3")
+        self.assertEqual((s.rpr, s.mur, s.v0), (4, 0.5, 0.4082))
+        s = ws.parse_name("F30OV1Vm3")
+        self.assertTrue(s.oedo)
+        self.assertFalse(s.rpr)
+        s = ws.parse_name("F30V1Vm10")
+        self.assertEqual(s.vm_ratio, 7.8e-6)
+        v = ws.parse_name("PoOR1V5Vm2").lammps_vars()
+        self.assertEqual((v["poly"], v["rpr"], v["mur"], v["v0"], v["vm"]),
+                         ("1", "1", "0.004", "12.2474", "0.005"))
+
+    def test_invalid_names(self):
+        for bad in ("", "F30", "F30V1", "F3V1Vm3", "F300V1Vm3", "F09V1Vm3", "F49V1Vm3",
+                    "F30V0Vm3", "F30V7Vm3", "F30V1Vm0", "F30V1Vm11", "F30R0V1Vm3", "F30R5V1Vm3",
+                    "F30V01Vm3", "F30V1Vm03", "f30v1vm3", "F30V1Vm3 ", "F30V1Vm3x", "P30V1Vm3",
+                    "PoV3Vm", "F30RV1Vm3", "F30ROV1Vm3", "Po30V1Vm3", "F30OOV1Vm3"):
+            with self.assertRaises(ws.StudyError, msg=bad) as err:
+                ws.parse_name(bad)
+            text = str(err.exception)
+            self.assertIn(f"'{bad}'", text)
+            self.assertIn("F<ff>[O][R<r>]V<v>Vm<m>", text)
+            self.assertIn("Po[O][R<r>]V<v>Vm<m>", text)
+
+    def test_cli_error_lists_the_forms(self):
+        done = subprocess.run([sys.executable, DRIVER, "F30V9Vm3"], capture_output=True,
+                              text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("V9: the agitation levels are V1 ... V6", done.stderr)
+        self.assertIn("valid sample names", done.stderr)
+        done = subprocess.run([sys.executable, DRIVER, "F30V1Vm3", "--N", "100"],
+                              capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("4 n^3", done.stderr)
+        done = subprocess.run([sys.executable, DRIVER, "--list"], capture_output=True,
+                              text=True)
+        self.assertEqual(done.stdout.split(), ws.series())
+
+
+class Program(unittest.TestCase):
+    def test_isotropic_cycle(self):
+        stages = ws.build_program(1e-3, 1e4)
+        p = [s["P_star"] for s in stages]
+        self.assertEqual(len(stages), 29 + 28)
+        np.testing.assert_allclose(p[:29], 10 ** (np.arange(-12, 17) / 4), rtol=1e-9)
+        np.testing.assert_allclose(p[29:], 10 ** (np.arange(15, -13, -1) / 4), rtol=1e-9)
+        self.assertEqual([s["branch"] for s in stages], ["loading"] * 29 + ["unloading"] * 28)
+        self.assertEqual(ws.build_program(1e-3, 1e3)[-1]["P_star"], 1e-3)
+
+    def test_loops_and_drying(self):
+        stages = ws.build_program(1e-3, 1e-1, loops=[(1e-2, 1e-3)])
+        p = [round(4 * math.log10(s["P_star"])) for s in stages]
+        self.assertEqual(p, list(range(-12, -7)) + list(range(-9, -13, -1)) +
+                         list(range(-11, -7)) + list(range(-7, -3)) + list(range(-5, -13, -1)))
+        self.assertEqual({s["loop"] for s in stages if s["segment"] in ("loop-unload",
+                                                                         "reload")}, {1})
+        stages = ws.build_program(1e-3, 1e2, dry_at=10)
+        dry = [s for s in stages if s["dry"]]
+        self.assertEqual(dry[0]["P_star"], 10)
+        self.assertEqual(dry[0]["segment"], "dry")
+        self.assertEqual(stages[-1]["P_star"], 1e-3)
+        self.assertEqual(len(dry), 1 + 16)
+        self.assertTrue(all(s["branch"] == "unloading" for s in dry))
+        for bad in (dict(pmin=1e-3, pmax=3e3), dict(pmin=1e-3, pmax=1e2, dry_at=2.0),
+                    dict(pmin=1e-3, pmax=1e2, loops=[(1e3, 1)]),
+                    dict(pmin=1, pmax=1e-3)):
+            with self.assertRaises(ws.StudyError):
+                ws.build_program(**bad)
+
+    def test_stiffness_schedule(self):
+        stages = ws.build_program(1e-3, 1e4)
+        f = ws.stiffness(stages, 0.01, 32)
+        p = [s["P_star"] for s in stages]
+        peak = np.maximum.accumulate(p)
+        self.assertEqual(f, [0.01 if q <= 32 else 1.0 for q in peak])
+        k = [round(4 * math.log10(q)) for q in p]
+        self.assertEqual(f[k.index(6)], 0.01)                  # P* = 31.6: still soft
+        self.assertEqual(f[k.index(7)], 1.0)                   # P* = 56.2: physical
+        self.assertEqual(f[-1], 1.0)                           # never soft again
+        self.assertEqual(set(ws.stiffness(stages, 0.01, 0)), {1.0})
+
+
+# ------------------------------------------------------------------ with LAMMPS
+
+def ks_statistic(x, cdf):
+    x = np.sort(x)
+    n = len(x)
+    f = cdf(x)
+    return max(np.max(np.arange(1, n + 1) / n - f), np.max(f - np.arange(n) / n))
+
+
+def kolmogorov_pvalue(d, n):
+    """Asymptotic P(D_n > d) = 2 sum (-1)^(k-1) exp(-2 k^2 n d^2) (with the usual
+    small-n correction of the argument)."""
+    t = (math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * d
+    return max(0.0, min(1.0, 2 * sum((-1) ** (k - 1) * math.exp(-2 * k * k * t * t)
+                                     for k in range(1, 101))))
+
+
+SAMPLER_INPUT = """units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+include {study}/material.lmp
+include {study}/sample.lmp
+lattice fcc 3e-4
+region box block 0 ${{cells}} 0 ${{cells}} 0 ${{cells}}
+create_box 1 box
+create_atoms 1 box
+reset_atoms id sort yes
+include {study}/diameters.lmp
+write_dump all custom {dump} id x y z radius mass modify sort id format float %.17g
+"""
+
+
+def uniform_of_id(i, seed=1):
+    """examples/study/diameters.lmp in Python (exact integers)."""
+    p = 67108859
+    x = (i * 16777259 + seed * 9999991 + 12345) % p
+    for a, c in ((40499693, 1299709), (28160239, 15485863), (53109901, 32452843)):
+        x = (x * x % p) * x % p
+        x = (x * a + c) % p
+    return (x + 0.5) / p
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Sampler(unittest.TestCase):
+    """The d^-3 law on [d, 2d] (MODEL.md 6) of 4000 grains (10^3 FCC cells)."""
+    ALPHA = 0.01            # significance of the Kolmogorov-Smirnov test
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dumps = {}
+        for nprocs in (1, 2) if MPIRUN else (1,):
+            dump = os.path.join(cls.tmp.name, f"d{nprocs}.dump")
+            script = os.path.join(cls.tmp.name, "in.sampler")
+            with open(script, "w") as f:
+                f.write(SAMPLER_INPUT.format(study=STUDY, dump=dump))
+            cmd = [LMP, "-in", script, "-var", "cells", "10", "-var", "poly", "1",
+                   "-log", "none", "-screen", "none"]
+            if nprocs > 1:
+                cmd = [MPIRUN, "-np", str(nprocs)] + cmd
+            subprocess.run(cmd, env=ENV, check=True, cwd=cls.tmp.name)
+            cls.dumps[nprocs] = dump
+        cols, data = read_dump(cls.dumps[1])
+        cls.ids = data[:, cols.index("id")].astype(int)
+        cls.d = 2 * data[:, cols.index("radius")]
+        cls.mass = data[:, cols.index("mass")]
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def cdf(self, x, dmin=1.18e-4, dmax=2.36e-4):
+        return (dmin ** -2 - x ** -2) / (dmin ** -2 - dmax ** -2)
+
+    def test_kolmogorov_smirnov(self):
+        n = len(self.d)
+        self.assertEqual(n, 4000)
+        self.assertTrue(np.all((self.d >= 1.18e-4) & (self.d <= 2.36e-4)))
+        d = ks_statistic(self.d, self.cdf)
+        # the critical value at ALPHA from the Kolmogorov distribution: p(D) < ALPHA rejects
+        p = kolmogorov_pvalue(d, n)
+        self.assertGreater(p, self.ALPHA, f"D = {d:.4f}, p = {p:.3g}: not the d^-3 law")
+        self.assertLess(d, 1.628 / math.sqrt(n))   # the same at alpha = 0.01, asymptotic
+        # the test can fail: the laws next to d^-3 (d^-2 and d^-4) are rejected
+        for power in (-2, -4):
+            def wrong(x, k=power + 1):
+                lo, hi = 1.18e-4 ** k, 2.36e-4 ** k
+                return (x ** k - lo) / (hi - lo)
+            self.assertLess(kolmogorov_pvalue(ks_statistic(self.d, wrong), n), self.ALPHA)
+
+    def test_moments_and_mass(self):
+        dmin, dmax = 1.18e-4, 2.36e-4
+        mean = 2 * dmin * dmax / (dmax + dmin)
+        # standard error of the mean of 4000 diameters of this law: about 0.4% of <d>
+        self.assertAlmostEqual(self.d.mean() / mean, 1, delta=0.015)
+        np.testing.assert_allclose(self.mass, 2460 * math.pi / 6 * self.d ** 3, rtol=1e-12)
+
+    def test_uniforms_from_the_ids(self):
+        self.assertEqual(sorted(self.ids), list(range(1, 4001)))
+        u = np.array([uniform_of_id(int(i)) for i in self.ids])
+        d = 1.18e-4 * (1 - u * 0.75) ** -0.5
+        np.testing.assert_allclose(self.d, d, rtol=1e-14)
+        # consecutive IDs (neighbouring lattice sites) are not correlated
+        order = np.argsort(self.ids)
+        r = np.corrcoef(u[order][:-1], u[order][1:])[0, 1]
+        self.assertLess(abs(r), 4 / math.sqrt(len(u)))
+
+    @unittest.skipUnless(MPIRUN, "no mpirun")
+    def test_same_specimen_on_two_ranks(self):
+        with open(self.dumps[1]) as a, open(self.dumps[2]) as b:
+            self.assertEqual(a.read(), b.read())
+
+
+def check_table(test, out):
+    """The consistency checks of a study folder; returns the rows."""
+    with open(os.path.join(out, "scales.csv")) as f:
+        scales = next(csv.DictReader(f))
+    f0, punit = float(scales["F0"]), float(scales["P_unit"])
+    rows = read_table(os.path.join(out, "states.csv"))
+    for r in rows:
+        n = int(r["state"])
+        label = f"{out} state {n}"
+        cols, grains = read_dump(os.path.join(out, "stages", f"{n:03d}.grains.dump"))
+        radius = grains[:, cols.index("radius")]
+        vgrains = np.sum(4 / 3 * math.pi * radius ** 3)
+        dmean = 2 * radius.mean()
+        num = {k: float(v) for k, v in r.items() if k != "branch"}
+        test.assertEqual(r["equilibrium"], "1", label)
+        # void ratio from the cell volume and the grain volume (radii of the dump: %.8g)
+        test.assertAlmostEqual(num["vol"] / (num["Lx"] * num["Ly"] * num["Lz"]), 1, places=8)
+        test.assertAlmostEqual((num["vol"] / vgrains - 1) / num["e"], 1, delta=1e-6, msg=label)
+        test.assertAlmostEqual(num["Phi"], vgrains / num["vol"], delta=1e-6 * num["Phi"])
+        # coordination numbers (printed with 10 digits): each is 2 x (a count) / N
+        n_grains = len(radius)
+        test.assertAlmostEqual(num["z"], num["z_c"] + num["z_d"], delta=1e-8, msg=label)
+        test.assertAlmostEqual(num["z_c"], num["z_plus"] + num["z_minus"] + num["z_zero"],
+                               delta=1e-8, msg=label)
+        for k in ("z", "z_c", "z_d", "z_plus", "z_minus", "z_zero"):
+            count = num[k] * n_grains / 2
+            test.assertAlmostEqual(count, round(count), delta=1e-6, msg=f"{label} {k}")
+        # the stress of every controlled axis equals the target within the tolerance of
+        # compute wetgran/equilibrium: |sigma - P| < 1e-4 F_1/<d>^2, F_1 = max(F_0, P <d>^2)
+        target = num["P_star"] * punit
+        f1 = max(f0, target * dmean ** 2)
+        test.assertAlmostEqual(num["F1"] / f1, 1, places=6, msg=label)
+        axes = ["sxx_kPa"] if num["oedometric"] else ["sxx_kPa", "syy_kPa", "szz_kPa"]
+        for axis in axes:
+            test.assertLess(abs(1000 * num[axis] - target), TOL_STRESS * f1 / dmean ** 2,
+                            f"{label} {axis}")
+        test.assertAlmostEqual(num["sigma1_star"] / (num["sxx_kPa"] * 1000 / punit), 1,
+                               delta=1e-8)
+        # the pair dump holds exactly the interactions counted by compute wetgran/contacts
+        cols, pairs = read_dump(os.path.join(out, "stages", f"{n:03d}.pairs.dump"))
+        gap, bridge = pairs[:, cols.index("c_gap")], pairs[:, cols.index("c_bridge")]
+        test.assertEqual(np.count_nonzero(gap <= 0), round(num["z_c"] * n_grains / 2), label)
+        test.assertEqual(np.count_nonzero((gap > 0) & (bridge > 0)),
+                         round(num["z_d"] * n_grains / 2), label)
+        if num["dry"]:
+            test.assertEqual(num["z_d"], 0)
+            test.assertEqual(np.count_nonzero(bridge), 0)
+            test.assertEqual(num["p_cap_kPa"], 0)
+        # stress splits add up (pair virial: the measured stress less its kinetic part)
+        test.assertAlmostEqual(num["p_contacts_kPa"] + num["p_distant_kPa"],
+                               num["p_cap_kPa"] + num["p_elastic_kPa"] + num["p_viscous_kPa"]
+                               + num["p_tangential_kPa"], delta=1e-6 * abs(num["P_kPa"]))
+        test.assertAlmostEqual(num["p_contacts_kPa"] + num["p_distant_kPa"], num["P_kPa"],
+                               delta=1e-3 * abs(num["P_kPa"]))
+    return rows
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class ShortStudy(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.base = os.path.join(cls.tmp.name, "whole")
+        cls.done = run_driver(["F30V1Vm3", "--out", cls.base] + SHORT[:-1])    # with figures
+        cls.dry = os.path.join(cls.tmp.name, "dry")
+        cls.done_dry = run_driver(["F30V1Vm3", "--out", cls.dry, "--dry-at",
+                                   "3.1622776601683795"] + SHORT)
+        # oedometric: P* = 1, 1.78, 1 (the first stage runs at I <= 1e-3: ~1e6 steps)
+        cls.oedo = os.path.join(cls.tmp.name, "oedo")
+        cls.done_oedo = run_driver(["F30OV1Vm3", "--out", cls.oedo] + SHORT[:4] +
+                                   ["--pmax", "1.7782794100389228"])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_run_and_table(self):
+        self.assertEqual(self.done.returncode, 0, self.done.stdout + self.done.stderr)
+        lines = [l for l in self.done.stdout.splitlines() if l.startswith("stage ")]
+        self.assertEqual(len(lines), 6)       # preparation and 5 stages, one line each
+        for word in ("P*=", "e=", "z_c=", "steps=", "elapsed", "remaining"):
+            self.assertIn(word, lines[-1])
+        rows = check_table(self, self.base)
+        self.assertEqual([r["branch"] for r in rows], ["loading"] * 3 + ["unloading"] * 2)
+        np.testing.assert_allclose([float(r["P_star"]) for r in rows],
+                                   [1, 10 ** 0.25, 10 ** 0.5, 10 ** 0.25, 1], rtol=1e-9)
+        self.assertTrue(all(r["E_factor"] == "0.01" for r in rows))
+        e = [float(r["e"]) for r in rows]
+        self.assertLess(e[2], e[0])
+        for name in ("compression.png", "coordination.png"):
+            self.assertTrue(os.path.exists(os.path.join(self.base, "figures", name)))
+        with open(os.path.join(self.base, "prepare.csv")) as f:
+            prep = next(csv.DictReader(f))
+        self.assertEqual(prep["clusters"], "1")
+        self.assertEqual(prep["equilibrium"], "1")
+        self.assertAlmostEqual(float(prep["Phi"]), 0.30, places=9)
+
+    def test_drying(self):
+        self.assertEqual(self.done_dry.returncode, 0, self.done_dry.stdout + self.done_dry.stderr)
+        rows = check_table(self, self.dry)
+        self.assertEqual([r["dry"] for r in rows], ["0"] * 3 + ["1"] * 3)
+        self.assertEqual([r["branch"] for r in rows], ["loading"] * 3 + ["unloading"] * 3)
+        np.testing.assert_allclose([float(r["P_star"]) for r in rows],
+                                   [1, 10 ** 0.25, 10 ** 0.5, 10 ** 0.5, 10 ** 0.25, 1],
+                                   rtol=1e-9)
+        wet, dry = rows[2], rows[3]
+        self.assertLess(float(wet["p_cap_kPa"]), 0)      # capillary tension before drying
+        self.assertEqual(float(dry["p_cap_kPa"]), 0)
+        self.assertGreater(float(wet["z_d"]) + float(wet["z_c"]), float(dry["z_c"]) - 1e-12)
+        # the wet states of the dry run are those of the plain run (same command up to there)
+        base = read_table(os.path.join(self.base, "states.csv"))
+        for a, b in zip(rows[:3], base[:3]):
+            self.assertEqual(a["e"], b["e"])
+
+    def test_oedometric(self):
+        self.assertEqual(self.done_oedo.returncode, 0,
+                         self.done_oedo.stdout + self.done_oedo.stderr)
+        rows = check_table(self, self.oedo)
+        self.assertEqual(len(rows), 3)
+        with open(os.path.join(self.oedo, "prepare.csv")) as f:
+            prep = next(csv.DictReader(f))
+        for r in rows:
+            self.assertEqual(r["oedometric"], "1")
+            # lateral lengths fixed: those of the prepared cell
+            self.assertEqual(float(r["Ly"]), float(prep["Ly"]))
+            self.assertEqual(float(r["Lz"]), float(prep["Lz"]))
+            k0 = (float(r["syy_kPa"]) + float(r["szz_kPa"])) / (2 * float(r["sxx_kPa"]))
+            self.assertAlmostEqual(float(r["K0"]), k0, places=6)
+        self.assertLess(float(rows[0]["Lx"]), float(prep["Lx"]))
+        self.assertTrue(os.path.exists(os.path.join(self.oedo, "figures", "k0.png")))
+
+    def test_resume_after_kill(self):
+        self.assertEqual(self.done.returncode, 0)
+        out = os.path.join(self.tmp.name, "killed")
+        cmd = [sys.executable, DRIVER, "F30V1Vm3", "--out", out, "--lmp", LMP] + SHORT
+        proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        marker = os.path.join(out, "stages", "001.row.csv")
+        deadline = time.time() + 120
+        while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.02)
+        # stage 2 is running now: kill the driver and its LAMMPS
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        self.assertTrue(os.path.exists(marker))
+        self.assertFalse(os.path.exists(os.path.join(out, "stages", "005.row.csv")))
+        again = run_driver(["F30V1Vm3", "--out", out] + SHORT)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertNotIn("stage   1/5", again.stdout)        # stage 1 was not run again
+        self.assertIn("stage   5/5", again.stdout)
+        self.assertEqual(self.comparable(out), self.comparable(self.base))
+
+    def test_resume_after_stop(self):
+        out = os.path.join(self.tmp.name, "stopped")
+        first = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "3"] + SHORT)
+        self.assertEqual(first.returncode, 0, first.stdout + first.stderr)
+        self.assertIn("--stop-after", first.stdout)
+        self.assertEqual(len(read_table(os.path.join(out, "states.csv"))), 2)
+        again = run_driver(["F30V1Vm3", "--out", out] + SHORT)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertEqual(self.comparable(out), self.comparable(self.base))
+        # a different command on the same folder is refused
+        other = run_driver(["F30V1Vm3", "--out", out, "--tvisc", "1e-4"] + SHORT)
+        self.assertEqual(other.returncode, 2)
+        self.assertIn("other settings", other.stderr)
+        self.assertIn("tvisc", other.stderr)
+        # and so is a second driver on a folder in use (its lock held here)
+        import fcntl
+        with open(os.path.join(out, ".lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            busy = run_driver(["F30V1Vm3", "--out", out] + SHORT)
+        self.assertEqual(busy.returncode, 2)
+        self.assertIn("another wetgran_study.py is running", busy.stderr)
+
+    def comparable(self, out):
+        """The table without wall_s, and the final restart's size and dump."""
+        rows = read_table(os.path.join(out, "states.csv"))
+        for r in rows:
+            r.pop("wall_s")
+        with open(os.path.join(out, "stages", "005.grains.dump")) as f:
+            dump = f.read()
+        return rows, dump
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
