@@ -47,16 +47,22 @@ def thermo_blocks(text):
     return blocks
 
 
-def table(text, wanted):
-    """All thermo rows of the log as dicts of the wanted columns (plus Step)."""
+def table(text, wanted, partial=False):
+    """All thermo rows of the log as dicts of the wanted columns (plus Step). With partial,
+    thermo blocks that lack a wanted column are left out (inputs that change thermo_style
+    between phases); at least one row must remain."""
     out = []
     for columns, rows in thermo_blocks(text):
+        missing = [c for c in wanted if c not in columns]
+        if missing and partial:
+            continue
+        if missing:
+            raise SystemExit(f"log lacks thermo columns {missing}")
         for row in rows:
             values = dict(zip(columns, row))
-            missing = [c for c in wanted if c not in values]
-            if missing:
-                raise SystemExit(f"log lacks thermo columns {missing}")
             out.append({c: values[c] for c in ["Step"] + list(wanted)})
+    if not out:
+        raise SystemExit(f"log has no thermo block with the columns {list(wanted)}")
     return out
 
 
@@ -102,6 +108,7 @@ def main():
     with open(os.path.join(example, "regression.json")) as f:
         spec = json.load(f)
     tolerances = spec["columns"]
+    partial = spec.get("partial_blocks", False)
     os.makedirs(args.workdir, exist_ok=True)
     for name in os.listdir(example):
         if re.match(r"^(in\..*|.*\.lmp|.*\.data)$", name):
@@ -124,7 +131,7 @@ def main():
             if nprocs > 1:
                 cmd = [args.mpirun, "-np", str(nprocs)] + cmd
             text = run_lammps(cmd, args.workdir, env, log)
-            actual = table(text, tolerances)
+            actual = table(text, tolerances, partial)
             compiled[nprocs] = actual
             reference_path = os.path.join(example, log)
             if args.update:
@@ -135,7 +142,7 @@ def main():
                 problems.append(f"{name}: no reference log {log}")
                 continue
             with open(reference_path) as f:
-                reference = table(f.read(), tolerances)
+                reference = table(f.read(), tolerances, partial)
             found = compare(reference, actual, tolerances, f"{name} np={nprocs}")
             problems += found
             checked += 1
@@ -161,7 +168,8 @@ def main():
                 problems.append(f"{name}: the stock LAMMPS did not load the plugin")
             tol = {c: spec["plugin_check"] for c in tolerances}
             first = min(compiled)
-            found = compare(compiled[first], table(text, tolerances), tol, f"{name} plugin")
+            found = compare(compiled[first], table(text, tolerances, partial), tol,
+                            f"{name} plugin")
             problems += found
             checked += 1
             print(f"{'FAIL' if found else 'ok  '} {name}: plugin in stock LAMMPS == compiled in")
