@@ -40,6 +40,10 @@ last completed stage; the table then equals that of an uninterrupted run (all co
 wall_s). DIR/study.json records the settings; a different command on the same DIR is an
 error (use another --out, or --fresh to start over).
 
+--specimen DIR2 takes stage 0, the prepared specimen, from the study folder DIR2 (same
+sample, size and seed): the same specimen loaded with other settings (--tvisc, --dtfrac,
+--mfac, ...), which separates their effect from the chaotic scatter between specimens.
+
 Outputs in DIR (default study-SAMPLE-N<N>):
   states.csv        one row per equilibrium state (columns: examples/study/README.md)
   prepare.csv, scales.csv   the prepared specimen and its scales (F_0, P_unit, V*, ...)
@@ -326,7 +330,8 @@ class Study:
                 "tvisc": a.tvisc, "mfac": a.mfac, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
-                "vars": dict(sorted(a.var.items()))}
+                "vars": dict(sorted(a.var.items())),
+                "specimen": os.path.abspath(a.specimen) if a.specimen else None}
 
     def path(self, n, kind):
         return os.path.join(self.stages_dir, f"{n:03d}.{kind}")
@@ -437,6 +442,36 @@ class Study:
                 print(f"  {line}", flush=True)
         return wall
 
+    def adopt_specimen(self):
+        """Stage 0 taken from the study folder --specimen: the same prepared specimen, loaded
+        with other stage settings (damping, time step, cell mass, ...)."""
+        src = os.path.abspath(self.args.specimen)
+        manifest = os.path.join(src, "study.json")
+        if not os.path.exists(manifest):
+            raise StudyError(f"--specimen {src}: not a study folder (no study.json)")
+        with open(manifest) as f:
+            theirs = json.load(f)
+        mine = self.settings()
+        for key in ("sample", "cells", "seed"):
+            if theirs.get(key) != mine[key]:
+                raise StudyError(f"--specimen {src}: {key} is {theirs.get(key)!r}, "
+                                 f"this study has {mine[key]!r}")
+        stage0 = lambda kind: os.path.join(src, "stages", f"000.{kind}")    # noqa: E731
+        if not (os.path.exists(stage0("row.csv")) and os.path.exists(stage0("restart"))):
+            raise StudyError(f"--specimen {src}: its preparation (stages/000) is not complete")
+        start = time.time()
+        # the row last: stage 0 counts as completed once its row exists
+        for source, target in [(os.path.join(src, "scales.csv"),
+                                os.path.join(self.out, "scales.csv"))] + [
+                (stage0(kind), self.path(0, kind))
+                for kind in ("restart", "grains.dump", "pairs.dump", "log", "row.csv")]:
+            if os.path.exists(source):
+                tmp = f"{target}.tmp{os.getpid()}"
+                shutil.copyfile(source, tmp)
+                os.replace(tmp, target)
+        self.copy_prepare_row()
+        return time.time() - start
+
     def copy_prepare_row(self):
         src, dst = self.path(0, "row.csv"), os.path.join(self.out, "prepare.csv")
         if os.path.exists(src) and not os.path.exists(dst):
@@ -503,10 +538,11 @@ class Study:
         csv.writer(buf, lineterminator="\n").writerows([header, row])
         _write_atomic(self.path(n, "row.csv"), buf.getvalue())
         os.remove(names["row"])
-        # restart files older than the previous stage are no longer needed
+        # restart files older than the previous stage are no longer needed, but for the
+        # prepared specimen (stage 0, for --specimen)
         if self.args.keep_restarts >= 0:
             # the last one is always kept: the next stage starts from it
-            for old in range(0, n - max(1, self.args.keep_restarts) + 1):
+            for old in range(1, n - max(1, self.args.keep_restarts) + 1):
                 p = self.path(old, "restart")
                 if os.path.exists(p):
                     os.remove(p)
@@ -571,7 +607,7 @@ class Study:
                 print(f"stopped after {done_now} stage(s) (--stop-after); rerun to resume")
                 break
             if n == 0:
-                wall = self.prepare()
+                wall = self.adopt_specimen() if a.specimen else self.prepare()
                 warnings = []
             else:
                 wall, warnings = self.stage(n)
@@ -685,6 +721,9 @@ def parser():
                     help="restart files kept (the last 2; -1: all)")
     ap.add_argument("--stop-after", type=int, help="stop after this many completed stages")
     ap.add_argument("--fresh", action="store_true", help="delete DIR's study first")
+    ap.add_argument("--specimen", metavar="DIR",
+                    help="take the prepared specimen (stage 0) from the study folder DIR of the "
+                         "same sample, size and seed, e.g. to load it with other settings")
     ap.add_argument("--no-figures", action="store_true", help="no figures at the end")
     ap.add_argument("--show", action="store_true", help="print the sample and its program")
     ap.add_argument("--list", action="store_true", help="the sample names of SCENES.md 3")

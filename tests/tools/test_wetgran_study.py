@@ -470,5 +470,30 @@ class ShortStudy(unittest.TestCase):
         return rows, dump
 
 
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Specimen(unittest.TestCase):
+    def test_same_specimen_other_settings(self):
+        # stage 0 of another folder, loaded with another damping time: the prepared state is
+        # byte for byte that folder's, and the loading starts from it
+        with tempfile.TemporaryDirectory() as tmp:
+            first, second = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            done = run_driver(["F30V1Vm3", "--out", second, "--specimen", first, "--tvisc",
+                               "5e-4", "--stop-after", "2"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            for kind in ("restart", "row.csv"):
+                with open(os.path.join(first, "stages", "000." + kind), "rb") as f:
+                    a = f.read()
+                with open(os.path.join(second, "stages", "000." + kind), "rb") as f:
+                    b = f.read()
+                self.assertEqual(a, b, kind)
+            self.assertTrue(os.path.exists(os.path.join(second, "stages", "001.row.csv")))
+            done = run_driver(["F30V1Vm3", "--out", os.path.join(tmp, "c"), "--specimen", first,
+                               "--seed", "2"] + SHORT)
+            self.assertNotEqual(done.returncode, 0)
+            self.assertIn("seed is 1, this study has 2", done.stdout + done.stderr)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
