@@ -362,7 +362,7 @@ void ComputeWetgranContacts::evaluate()
     sums[S_INTERACTING] += 1.0;
     if (table == Table::FORCES) {
       const double dij = 4.0 * ri * rj / (ri + rj);
-      samples.push_back({f.fn, PI * dij * p.bridge.gamma * p.bridge.cos_theta, cls});
+      samples.push_back({f.fn, contact_capillary_force(p.bridge, dij), cls});
     }
   });
   report_missing_history(lmp, STYLE, id, missing, history_warned);

@@ -156,7 +156,7 @@ void ComputeWetgranEquilibrium::init()
       for (int i = 1; i <= atom->ntypes && f0 == 0.0; i++)
         for (int j = i; j <= atom->ntypes && f0 == 0.0; j++) {
           const auto &b = pair->pair_params(i, j).bridge;
-          if (b.wet) f0 = Wetgran::PI * diameter * b.gamma * b.cos_theta;
+          if (b.wet) f0 = Wetgran::contact_capillary_force(b, diameter);
         }
     }
   }

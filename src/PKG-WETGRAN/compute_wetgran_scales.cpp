@@ -95,7 +95,7 @@ void ComputeWetgranScales::compute_vector()
   double f0 = 0.0, rupture = 0.0, energy = 0.0;
   if (b.wet) {
     const double r = 0.5 * d;
-    f0 = PI * d * b.gamma * b.cos_theta;
+    f0 = contact_capillary_force(b, d);
     const double volume = meniscus_volume(b, r, r);
     rupture = rupture_distance(b, r, r, volume);
     // W = -int_0^D_r F_cap(h) dh, composite Simpson

@@ -443,7 +443,7 @@ double PairWetgran::bridge_range(int i, int j)
     for (int c = 0; c < RADIUS_SAMPLES; c++) {
       const double rj = minrad[j] + (maxrad[j] - minrad[j]) * c / (RADIUS_SAMPLES - 1);
       if (ri <= 0.0 || rj <= 0.0) continue;
-      const double dr = rupture_distance(b, ri, rj, meniscus_volume(b, ri, rj));
+      const double dr = pair_rupture_distance(b, ri, rj);
       if (b.creation > dr)
         error->all(FLERR,
                    "Pair wetgran: types {} {}: creation distance {} exceeds the rupture "
@@ -977,7 +977,7 @@ double PairWetgran::rupture_range(double r1, double r2) const
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
       const Bridge &b = pair_params(i, j).bridge;
-      if (b.wet) range = std::max(range, rupture_distance(b, r1, r2, meniscus_volume(b, r1, r2)));
+      if (b.wet) range = std::max(range, pair_rupture_distance(b, r1, r2));
     }
   return range;
 }

@@ -59,6 +59,19 @@ namespace Wetgran {
     }
   }
 
+  // MODEL 2.3: D_r of a pair of grains of radii ri, rj, with the meniscus volume of that pair
+  inline double pair_rupture_distance(const Bridge &b, double ri, double rj)
+  {
+    return rupture_distance(b, ri, rj, meniscus_volume(b, ri, rj));
+  }
+
+  // MODEL 2.3: F_0 = pi d Gamma cos(theta), the capillary force at contact of grains of
+  // diameter d (d_ij for unequal grains)
+  inline double contact_capillary_force(const Bridge &b, double d)
+  {
+    return PI * d * b.gamma * b.cos_theta;
+  }
+
   // D_r is the same for every pair of grains with a constant volume and a rule without R
   inline void fix_rupture(Bridge &b)
   {
@@ -72,7 +85,7 @@ namespace Wetgran {
   //   F_0 = pi d_ij Gamma cos(theta)
   inline double maugis_force(const Bridge &b, double dij, double v, double h)
   {
-    const double f0 = PI * dij * b.gamma * b.cos_theta;
+    const double f0 = contact_capillary_force(b, dij);
     if (h <= 0.0) return -f0;
     return -f0 * (1.0 - 1.0 / std::sqrt(1.0 + 4.0 * v / (PI * dij * h * h)));
   }

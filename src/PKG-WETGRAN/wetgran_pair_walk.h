@@ -133,7 +133,7 @@ namespace Wetgran {
   inline double interaction_range(const PairParams &p, double ri, double rj)
   {
     if (!p.bridge.wet) return 0.0;
-    return rupture_distance(p.bridge, ri, rj, meniscus_volume(p.bridge, ri, rj));
+    return pair_rupture_distance(p.bridge, ri, rj);
   }
 
   // The pair can exert a force: in contact (h <= 0, MODEL 1) or within its interaction range
