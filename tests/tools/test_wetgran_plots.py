@@ -16,8 +16,10 @@ SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
 TOOLS = os.path.join(SOURCE, "tools")
 PLOTS = os.path.join(TOOLS, "wetgran_plots.py")
 sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import wetgran_analysis as wa  # noqa: E402
+import png_checks as checks  # noqa: E402
 
 LAMBDA, E_REF, P_REF = 0.085, 1.9, 0.1    # loading branch: e = E_REF - LAMBDA ln(P*/P_REF)
 LOADING = [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0]
@@ -43,12 +45,7 @@ def read(path):
 
 
 def png_ok(test, path):
-    test.assertTrue(os.path.isfile(path), path)
-    with open(path, "rb") as f:
-        test.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", path)
-    size = os.path.getsize(path)
-    test.assertGreater(size, 2000, f"{path}: suspiciously small")
-    test.assertLess(size, 200_000, f"{path}: {size} bytes")
+    checks.png_ok(test, path, max_bytes=200_000)
 
 
 class Tables:

@@ -21,9 +21,11 @@ SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
 TOOLS = os.path.join(SOURCE, "tools")
 SLICES = os.path.join(TOOLS, "wetgran_slices.py")
 sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 LMP = os.environ.get("WETGRAN_LMP", "")
 
 import wetgran_slices as ws  # noqa: E402
+import png_checks as checks  # noqa: E402
 
 L = 10.0                    # cubic periodic cell [0, L)^3
 E = 1.0e4                   # Hertz, nu = 0: F_Ne = E/3 sqrt(d) delta^1.5 with d = 1
@@ -102,12 +104,7 @@ def run(*args):
 
 
 def png_ok(test, path):
-    test.assertTrue(os.path.isfile(path), path)
-    with open(path, "rb") as f:
-        test.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", path)
-    size = os.path.getsize(path)
-    test.assertGreater(size, 2000, f"{path}: suspiciously small")
-    test.assertLess(size, 150_000, f"{path}: {size} bytes")
+    checks.png_ok(test, path, max_bytes=150_000)
 
 
 @unittest.skipUnless(LMP and os.path.exists(LMP), "WETGRAN_LMP (build/lmp) not given")
