@@ -864,7 +864,35 @@ void PairWetgran::setup()
   if (!time_step_checked) check_time_step();
 }
 
-double PairWetgran::critical_time_step(int &ci, int &cj) const
+/* ----------------------------------------------------------------------
+   Velocity Verlet is stable for an oscillator of angular frequency w while dt < 2/w, with
+   viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
+   masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
+   K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j). Hertz K_N at
+   the given overlap (a length).
+------------------------------------------------------------------------- */
+
+double PairWetgran::pair_critical_step(const PairParams &p, double mi, double mj, double ri,
+                                       double rj, double overlap) const
+{
+  const double dij = 4.0 * ri * rj / (ri + rj);
+  const double meff = mi * mj / (mi + mj);
+  const double kn = normal_law == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap).stiffness
+                                                   : p.kn;
+  const double zeta = p.damping;
+  double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  const double ii = INERTIA_FACTOR * mi * ri * ri, ij = INERTIA_FACTOR * mj * rj * rj;
+  if (friction_on) {
+    const double kt = normal_law == NormalLaw::HERTZ ? p.kt_ratio * kn : p.kt;
+    const double inverse_mass = 1.0 / meff + ri * ri / ii + rj * rj / ij;
+    dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
+  }
+  const double k_rotation = std::max(p.k_roll, p.k_pivot);
+  if (k_rotation > 0.0) dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
+  return dt;
+}
+
+double PairWetgran::critical_time_step(int &ci, int &cj, double overlap_fraction) const
 {
   // lightest grain and smallest radius of each type present (`none` where there is none)
   const int ntypes = atom->ntypes;
@@ -877,35 +905,18 @@ double PairWetgran::critical_time_step(int &ci, int &cj) const
   }
   MPI_Allreduce(local.data(), lightest.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MIN, world);
 
-  // Velocity Verlet is stable for an oscillator of angular frequency w while dt < 2/w, with
-  // viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
-  // masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
-  // K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j).
   double critical = none;
   ci = cj = 0;
-  const double overlap = check_overlap > 0.0 ? check_overlap : CHECK_OVERLAP;
+  double overlap = overlap_fraction;
+  if (overlap <= 0.0) overlap = check_overlap > 0.0 ? check_overlap : CHECK_OVERLAP;
   const int nt = ntypes + 1;
   for (int i = 1; i <= ntypes; i++) {
     for (int j = i; j <= ntypes; j++) {
       const double mi = lightest[2 * i], mj = lightest[2 * j];
       if (mi == none || mj == none) continue;
       const double ri = lightest[2 * i + 1], rj = lightest[2 * j + 1];
-      const PairParams &p = params[i * nt + j];
       const double dij = 4.0 * ri * rj / (ri + rj);
-      const double meff = mi * mj / (mi + mj);
-      const double kn = normal_law == NormalLaw::HERTZ
-          ? hertz_normal(p.hertz, dij, overlap * dij).stiffness
-          : p.kn;
-      const double zeta = p.damping;
-      double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-      const double ii = INERTIA_FACTOR * mi * ri * ri, ij = INERTIA_FACTOR * mj * rj * rj;
-      if (friction_on) {
-        const double kt = normal_law == NormalLaw::HERTZ ? p.kt_ratio * kn : p.kt;
-        const double inverse_mass = 1.0 / meff + ri * ri / ii + rj * rj / ij;
-        dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
-      }
-      const double k_rotation = std::max(p.k_roll, p.k_pivot);
-      if (k_rotation > 0.0) dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
+      const double dt = pair_critical_step(params[i * nt + j], mi, mj, ri, rj, overlap * dij);
       if (dt < critical) {
         critical = dt;
         ci = i;
@@ -916,10 +927,46 @@ double PairWetgran::critical_time_step(int &ci, int &cj) const
   return critical;
 }
 
+double PairWetgran::contact_critical_step(double overlap_fraction, double &deepest) const
+{
+  const double none = std::numeric_limits<double>::max();
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int nt = atom->ntypes + 1;
+  // local minimum of the critical step, and the largest overlap/d_ij of a contact
+  double local[2] = {none, 0.0};
+  if (list) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double del[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double ri = radius[i], rj = radius[j];
+        const double gap = std::sqrt(dot3(del, del)) - ri - rj;
+        if (!in_contact(gap)) continue;
+        const double dij = 4.0 * ri * rj / (ri + rj);
+        const double fraction = -gap / dij;
+        local[1] = std::max(local[1], fraction);
+        const double dt = pair_critical_step(params[type[i] * nt + type[j]], rmass[i], rmass[j], ri,
+                                             rj, std::max(fraction, overlap_fraction) * dij);
+        local[0] = std::min(local[0], dt);
+      }
+    }
+  }
+  double global[2];
+  local[1] = -local[1];    // one MPI_MIN for both
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  deepest = -global[1];
+  return global[0];
+}
+
 void PairWetgran::check_time_step()
 {
   int ci = 0, cj = 0;
-  const double critical = critical_time_step(ci, cj);
+  const double critical = critical_time_step(ci, cj, check_overlap);
   if (ci == 0) return;    // no grains yet (fix pour): checked once they are inserted
   time_step_checked = true;
 

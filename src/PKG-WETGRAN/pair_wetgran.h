@@ -111,8 +111,17 @@ class PairWetgran : public Pair {
     return capillary_law;
   }
   // Critical time step of the stiffest contact among the grains present (doc: "Time step"),
-  // and the type pair it belongs to; the largest double when there are no grains. Collective.
-  double critical_time_step(int &itype, int &jtype) const;
+  // Hertz stiffness at overlap/d_ij = overlap_fraction (0: the dtcheck value), and the type
+  // pair it belongs to; the largest double when there are no grains. Collective.
+  double critical_time_step(int &itype, int &jtype, double overlap_fraction = 0.0) const;
+  // Critical time step of the stiffest contact present now (pairs of the pair's neighbor
+  // list with h <= 0), Hertz stiffness at each contact's overlap but at least
+  // overlap_fraction d_ij; the largest double when there is no contact. deepest: the largest
+  // overlap/d_ij of a contact (0 when none). Collective.
+  double contact_critical_step(double overlap_fraction, double &deepest) const;
+  // the critical step of one pair (masses, radii, Hertz K_N at `overlap`, a length)
+  double pair_critical_step(const Wetgran::PairParams &p, double mi, double mj, double ri,
+                            double rj, double overlap) const;
 
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 

@@ -93,3 +93,10 @@ TEST(Mpi, MechanismChangeBetweenRunsTwoRanksMatchOneRank)
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::remove(file.c_str());
 }
+
+TEST(Mpi, TimestepFixTwoRanksMatchOneRank)
+{
+  // the smallest critical step over both ranks' contacts (fraction 0.07: dt near the 1e-8 s of
+  // the other tests, which keeps the gas within 1e-9 of the one-rank run for 3000 steps)
+  EXPECT_LT(two_ranks_against_one("on", "fix dt all wetgran/timestep 10 fraction 0.07"), 1e-9);
+}

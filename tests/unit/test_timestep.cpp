@@ -1,0 +1,164 @@
+// fix wetgran/timestep: the time step it sets is the stated fraction of the critical step of
+// the stiffest contact present, computed here from the contact's overlap, masses and radii;
+// runs split in two or continued from a restart file take the same steps as one run.
+#include "wetgran_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace wetgran_test;
+
+namespace {
+
+// velocity Verlet with damping ratio zeta: stable for w dt < 2 (sqrt(1 + zeta^2) - zeta);
+// with friction the sliding mode with rolling, w^2 = K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j)
+double critical_step(double d1, double d2, double overlap, double zeta)
+{
+  const double etilde = E / (1 - NU * NU);
+  const double dij = 2 * d1 * d2 / (d1 + d2);
+  const double kn = 0.5 * etilde * std::sqrt(dij * overlap);
+  const double kt = (2 - 2 * NU) / (2 - NU) * kn;
+  const double m1 = grain_mass(d1), m2 = grain_mass(d2), meff = m1 * m2 / (m1 + m2);
+  const double normal = 2 / std::sqrt(kn / meff) * (std::sqrt(1 + zeta * zeta) - zeta);
+  // R^2 / I = 1 / (0.4 m)
+  const double sliding = 2 / std::sqrt(kt * (1 / meff + 2.5 / m1 + 2.5 / m2));
+  return std::min(normal, sliding);
+}
+
+const std::string COEFF = "normal hertz E 70e9 nu 0.3 damping 0.3 friction 0.3";
+
+}    // namespace
+
+TEST(Timestep, FollowsTheStiffestContact)
+{
+  const double d2 = 0.7 * D, overlap = 2e-3 * D;
+  Sim s;
+  two_grains(s, D, d2, -overlap, COEFF);
+  s.cmd("pair_style wetgran dtcheck 1e-4");
+  s.cmd("pair_coeff * * " + COEFF);
+  s.cmd("timestep 1e-12");
+  s.cmd("fix dt all wetgran/timestep 10 fraction 0.3");
+  s.cmd("run 0");
+  const double expected = 0.3 * critical_step(D, d2, overlap, 0.3);
+  EXPECT_NEAR(s.eval("dt"), expected, 1e-12 * expected);
+  EXPECT_NEAR(s.eval("f_dt[2]"), expected / 0.3, 1e-12 * expected);
+  const double dij = 2 * D * d2 / (D + d2);
+  EXPECT_NEAR(s.eval("f_dt[3]"), overlap / dij, 1e-9 * overlap / dij);
+
+  // a shallower contact counts as deep as the floor `overlap` (default 1e-4 d_ij)
+  place_second(s, D, d2, -1e-6 * D);
+  s.cmd("run 0");
+  const double floor_step = 0.3 * critical_step(D, d2, 1e-4 * dij, 0.3);
+  EXPECT_NEAR(s.eval("dt"), floor_step, 1e-12 * floor_step);
+
+  // no contact: the lightest grains of the type pair at the floor, with the smallest radius
+  place_second(s, D, d2, 0.1 * D);
+  s.cmd("unfix dt");
+  s.cmd("fix dt all wetgran/timestep 10 overlap 1e-3");
+  s.cmd("run 0");
+  const double none = 0.25 * critical_step(d2, d2, 1e-3 * d2, 0.3);
+  EXPECT_NEAR(s.eval("dt"), none, 1e-12 * none);
+  EXPECT_EQ(s.eval("f_dt[3]"), 0.0);
+  // an upper bound
+  s.cmd("unfix dt");
+  s.cmd("fix dt all wetgran/timestep 10 max " + num(0.5 * none));
+  s.cmd("run 0");
+  EXPECT_NEAR(s.eval("dt"), 0.5 * none, 1e-15 * none);
+}
+
+TEST(Timestep, TheDeepestOfManyContactsSetsTheStep)
+{
+  // the wet gas: bridges pull the grains into contacts of several depths; the step is that
+  // of the deepest (stiffest) overlap between grains whose masses and radii the test reads
+  const std::string wet = COEFF + " capillary maugis gamma " + num(GAMMA) + " theta 0 volume " +
+      num(VM);
+  Sim s;
+  wet_gas(s, "on", wet);
+  s.cmd("pair_style wetgran dtcheck 1e-5");
+  s.cmd("pair_coeff * * " + wet);
+  s.cmd("fix dt all wetgran/timestep 10");
+  s.cmd("run 3000");
+  s.cmd("unfix dt");
+  s.cmd("fix dt all wetgran/timestep 1 fraction 0.5 overlap 1e-9");
+  s.cmd("run 0");
+  const auto x = s.gather("x", 3);
+  const auto radius = s.gather("radius", 1);
+  const int n = static_cast<int>(radius.size());
+  double box[3];
+  for (int k = 0; k < 3; k++) box[k] = s.eval(std::string("l") + "xyz"[k]);
+  double expected = 1e300;
+  int contacts = 0;
+  for (int i = 0; i < n; i++)
+    for (int j = i + 1; j < n; j++) {
+      double rsq = 0;
+      for (int k = 0; k < 3; k++) {
+        double dx = x[3 * j + k] - x[3 * i + k];
+        dx -= box[k] * std::round(dx / box[k]);    // nearest image
+        rsq += dx * dx;
+      }
+      const double overlap = radius[i] + radius[j] - std::sqrt(rsq);
+      if (overlap < 0) continue;
+      contacts++;
+      expected = std::min(expected, critical_step(2 * radius[i], 2 * radius[j], overlap, 0.3));
+    }
+  ASSERT_GT(contacts, 20);
+  EXPECT_NEAR(s.eval("dt"), 0.5 * expected, 1e-9 * expected) << contacts << " contacts";
+}
+
+TEST(Timestep, SplitRunsAndRestartsTakeTheSameSteps)
+{
+  const std::string file = ::testing::TempDir() + "wetgran_timestep_restart.bin";
+  const std::string fix = "fix dt all wetgran/timestep 7 fraction 0.2";
+  Sim a;
+  wet_gas(a);
+  a.cmd(fix);
+  a.cmd("run 1000");
+  const double dt_mid = a.eval("dt");
+  a.cmd("run 1000");
+  const auto continuous = state(a);
+  const double dt_end = a.eval("dt"), time_end = a.eval("time");
+  EXPECT_NE(dt_mid, dt_end) << "the step follows the collisions";
+
+  Sim b;
+  wet_gas(b);
+  b.cmd(fix);
+  b.cmd("run 600");
+  b.cmd("run 400");    // step 1000 is no multiple of 7: both runs keep the last reset
+  b.cmd("write_restart " + file);
+  Sim c;
+  read_wet_gas(c, file);
+  c.cmd(fix);
+  c.cmd("run 1000");
+  EXPECT_LT(state_difference(state(c), continuous), 1e-9);
+  EXPECT_DOUBLE_EQ(c.eval("dt"), dt_end);
+  EXPECT_NEAR(c.eval("time"), time_end, 1e-12 * time_end);
+  std::remove(file.c_str());
+}
+
+TEST(Timestep, BadInputIsRefused)
+{
+  auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-4 * D, COEFF);
+    s.cmd("fix dt all wetgran/timestep 0");
+  });
+  EXPECT_NE(msg.find("N must be > 0, got 0"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-4 * D, COEFF);
+    s.cmd("fix dt all wetgran/timestep 10 fraction 1.5");
+  });
+  EXPECT_NE(msg.find("'fraction' must be in (0, 1], got 1.5"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-4 * D, COEFF);
+    s.cmd("fix dt all wetgran/timestep 10 skin 2");
+  });
+  EXPECT_NE(msg.find("unknown keyword 'skin'"), std::string::npos) << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-4 * D, COEFF);
+    s.cmd("pair_style gran/hertz/history 1e5 NULL 0 NULL 0.3 0");
+    s.cmd("pair_coeff * *");
+    s.cmd("fix dt all wetgran/timestep 10");
+    s.cmd("run 1");
+  });
+  EXPECT_NE(msg.find("requires pair_style wetgran"), std::string::npos) << msg;
+}
