@@ -30,8 +30,13 @@ stage (examples/study/in.stage) per prescribed P* (sigma_1* for O samples) from 
 (1e-3) up to --pmax by factors 10^(1/4), and back down to --pmin. --loops P:Q adds an
 unload-reload loop from P down to Q (default P/100) and back to P on the way up;
 --dry-at P removes the capillary forces at P on the way up and then unloads (dry) to
---pmin. Stiffness: E (or K_N) times --soft (0.01) while the largest P* so far is at most
---pswitch (32), the physical value from there on (raised in steps, see in.stage).
+--pmin. Stiffness and time step (--preset, doc/benchmarks.md): "publication" (the default)
+loads with the physical stiffness at every stage, "quick" with E (or K_N) times 0.01 while
+the largest P* so far is at most --pswitch (32) and the physical value from there on; the
+preparation runs at E/100 (--prep-soft) and the stiffness is raised in steps (in.stage).
+The time step is 0.25 (--dtfrac) of the critical step of the stiffest contact present, reset
+every 100 steps (--dtauto, fix wetgran/timestep); --dtauto 0 fixes it per stage at the
+critical step of the overlap --dtoverlap.
 
 Each stage runs LAMMPS once (mpirun -np K when --np K > 1), from the restart file of the
 previous stage, and is completed when its restart file, dumps and table row have been
@@ -239,14 +244,60 @@ def build_program(pmin, pmax, loops=(), dry_at=None):
     return stages
 
 
-def stiffness(stages, soft, pswitch):
-    """E factor per stage: soft while the largest P* so far is <= pswitch, then 1 (never
-    back to soft: the contacts of a state loaded with the physical stiffness would creep)."""
+def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
+    """E factor per stage. kappa > 0: the stiffness level schedule, the smallest factor that
+    keeps kappa_1 = (E~/max(P, P_unit))^(2/3) (Hertz; linear: K_N/(d max(P, P_unit)))
+    at least kappa at the largest P* so far, at most 1: factor = kappa_unit max(P*, 1),
+    kappa_unit = kappa^(3/2) P_unit / E~ (linear: kappa P_unit / (K_N/d)), see
+    kappa_unit(). Else soft while the largest P* so far is <= pswitch, then 1. Never
+    softer than before (the contacts of a state loaded with a stiffer law would creep)."""
     peak, factors = 0.0, []
     for s in stages:
         peak = max(peak, s["P_star"])
-        factors.append(soft if peak <= pswitch * (1 + 1e-9) else 1.0)
+        if kappa > 0:
+            factors.append(min(1.0, kappa_unit * max(peak, 1.0)))
+        else:
+            factors.append(soft if peak <= pswitch * (1 + 1e-9) else 1.0)
     return factors
+
+
+# --preset: the stiffness and time step settings recommended per use (doc/benchmarks.md,
+# "Recommended settings"); explicit options override them
+PRESETS = {
+    # physical stiffness at every stage, dt = 0.25 of the stiffest contact's critical step
+    "publication": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
+                    "dtoverlap": 1e-5, "prep_soft": 0.01},
+    # E/100 up to P* = 32 (e of Regime I about 0.03 below the physical stiffness)
+    "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
+              "dtoverlap": 1e-4, "prep_soft": 0.01},
+}
+
+
+def material_value(name, overrides):
+    """A variable of examples/study/material.lmp: the --var value, else its default."""
+    if name in overrides:
+        return float(overrides[name])
+    with open(os.path.join(STUDY, "material.lmp")) as f:
+        for line in f:
+            w = line.split()
+            if len(w) >= 4 and w[0] == "variable" and w[1] == name and w[2] == "index":
+                return float(w[3])
+    raise StudyError(f"material.lmp has no variable {name}")
+
+
+def kappa_unit(sample, overrides, kappa):
+    """kappa^(3/2) P_unit / E~ (Hertz) or kappa P_unit d / K_N (linear, RPR samples), with
+    P_unit = F_0/<d^2> = pi Gamma cos(theta) <d>/<d^2> (SCENES 5, 6; polydisperse d_max =
+    2 d_min: <d> = 4/3 d_min, <d^2> = 8/3 ln 2 d_min^2): the E factor at which kappa_1 =
+    kappa for P* <= 1."""
+    v = lambda name: material_value(name, overrides)
+    d = v("d")
+    mean_d, mean_d2 = ((4.0 / 3.0) * d, (8.0 / 3.0) * math.log(2.0) * d * d) if sample.poly \
+        else (d, d * d)
+    punit = math.pi * v("gamma") * math.cos(math.radians(v("theta"))) * mean_d / mean_d2
+    if sample.rpr:
+        return kappa * punit / v("knd")
+    return kappa ** 1.5 * punit / (v("E") / (1.0 - v("nu") ** 2))
 
 
 # ------------------------------------------------------------------------ running LAMMPS
@@ -317,8 +368,10 @@ class Study:
         self.stages_dir = os.path.join(self.out, "stages")
         self.program = build_program(args.pmin, args.pmax, args.loops, args.dry_at)
         # E factors: [preparation (that of stage 1), stage 1, stage 2, ...]
-        factors = stiffness(self.program, args.soft, args.pswitch)
-        self.efac = [factors[0]] + factors
+        unit = kappa_unit(sample, args.var, args.kappa) if args.kappa > 0 else 0.0
+        factors = stiffness(self.program, args.soft, args.pswitch, args.kappa, unit)
+        # the preparation at most at prep_soft (a stiffer stage 1 raises it in steps)
+        self.efac = [min(factors[0], args.prep_soft)] + factors
         self.child = None
 
     # settings that determine the results: a rerun must give the same ones
@@ -326,7 +379,9 @@ class Study:
         a = self.args
         return {"sample": self.sample.name, "cells": a.cells, "N": 4 * a.cells ** 3,
                 "np": a.np, "pmin": a.pmin, "pmax": a.pmax, "loops": [list(x) for x in a.loops],
-                "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "dtfrac": a.dtfrac,
+                "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "kappa": a.kappa,
+                "prep_soft": a.prep_soft,
+                "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
                 "tvisc": a.tvisc, "mfac": a.mfac, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
@@ -507,6 +562,7 @@ class Study:
             "efac": f"{self.efac[n]:g}", "efac_prev": f"{self.efac[n - 1]:g}",
             "dry": str(s["dry"]), "F0": sc["F0"], "punit": sc["P_unit"],
             "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
+            "dtauto": str(a.dtauto), "dtcheck": f"{a.dtoverlap:g}",
             "tvisc": f"{a.tvisc:g}", "check": str(a.check), "tinertial": f"{a.tinertial:g}",
             "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
             "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
@@ -695,11 +751,29 @@ def parser():
     ap.add_argument("--mpirun", default="mpirun", help="MPI launcher (mpirun)")
     ap.add_argument("--oversubscribe", action="store_true",
                     help="pass --oversubscribe to mpirun (Open MPI, more ranks than cores)")
-    ap.add_argument("--soft", type=float, default=0.01,
-                    help="stiffness factor (E or K_N) of the soft stages (0.01; 1 = physical)")
-    ap.add_argument("--pswitch", type=float, default=32.0,
+    ap.add_argument("--preset", choices=sorted(PRESETS), default="publication",
+                    help="settings of the stiffness and the time step (publication: physical "
+                         "stiffness, dt of the stiffest contact; quick: E/100 up to P* = 32; "
+                         "doc/benchmarks.md); the options below override them")
+    ap.add_argument("--soft", type=float,
+                    help="stiffness factor (E or K_N) of the soft stages (publication 1 = "
+                         "physical, quick 0.01)")
+    ap.add_argument("--pswitch", type=float,
                     help="the physical stiffness from the first P* above this (32)")
-    ap.add_argument("--dtfrac", type=float, default=0.25, help="time step / critical step (0.25)")
+    ap.add_argument("--kappa", type=float,
+                    help="stiffness level schedule: the smallest E (K_N) factor <= 1 that keeps "
+                         "kappa_1 >= KAPPA at the largest P* so far (0, the default: --soft/"
+                         "--pswitch)")
+    ap.add_argument("--prep-soft", type=float,
+                    help="stiffness factor of the preparation, at most that of stage 1 (0.01)")
+    ap.add_argument("--dtfrac", type=float, help="time step / critical step (0.25)")
+    ap.add_argument("--dtauto", type=int,
+                    help="fix wetgran/timestep every DTAUTO steps (100): dt = dtfrac x the "
+                         "critical step of the stiffest contact present; 0: dtfrac x the "
+                         "critical step at overlap --dtoverlap, fixed per stage")
+    ap.add_argument("--dtoverlap", type=float,
+                    help="overlap/d of the pair's time step check (dtcheck) and the floor of "
+                         "fix wetgran/timestep (publication 1e-5, quick 1e-4)")
     ap.add_argument("--tvisc", type=float, default=1e-3,
                     help="background damping time (s) of fix viscous (1e-3; 0: none)")
     ap.add_argument("--mfac", type=float, default=0.03, help="cell mass / grain mass (0.03)")
@@ -749,6 +823,9 @@ def main(argv=None):
         if args.cells < 2:
             raise StudyError("--cells must be 2 or more")
         args.pmax = args.pmax or sample.pmax_default
+        for key, value in PRESETS[args.preset].items():
+            if getattr(args, key) is None:
+                setattr(args, key, value)
         args.var = dict(args.var)
         args.out = args.out or f"study-{sample.name}-N{4 * args.cells ** 3}"
         study = Study(args, sample)

@@ -171,6 +171,33 @@ class Program(unittest.TestCase):
         self.assertEqual(f[-1], 1.0)                           # never soft again
         self.assertEqual(set(ws.stiffness(stages, 0.01, 0)), {1.0})
 
+    def test_kappa_schedule(self):
+        # reference glass beads and water (MODEL 1): E~ = E/(1 - nu^2), F_0 = pi d Gamma,
+        # P_unit = F_0/d^2; kappa_1 = (E_factor E~ / max(P, P_unit))^(2/3) of each stage,
+        # with P the largest pressure so far, is 1000, unless the physical stiffness gives
+        # less (the factor stays <= 1)
+        etilde, punit = 70e9 / (1 - 0.3 ** 2), math.pi * 0.0727 / 1.18e-4
+        stages = ws.build_program(1e-3, 1e4) + ws.build_program(1e-3, 1e2)
+        sample = ws.parse_name("F30V1Vm3")
+        f = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(sample, {}, 1000))
+        peak = np.maximum.accumulate([s["P_star"] for s in stages])
+        for factor, q in zip(f, peak):
+            k1 = (factor * etilde / (max(q, 1.0) * punit)) ** (2 / 3)
+            if factor < 1:
+                self.assertAlmostEqual(k1 / 1000, 1.0, places=12)
+            else:
+                self.assertLessEqual(k1, 1000 * (1 + 1e-12))
+        self.assertEqual(f[0], f[12])                          # P* <= 1: F_1 = F_0
+        self.assertLess(f[0], 1e-3)
+        self.assertEqual(f[-1], 1.0)                           # reloading after 1e4: physical
+        # E softer by 2: the same kappa needs a factor 2 larger
+        g = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(sample, {"E": "35e9"}, 1000))
+        self.assertAlmostEqual(g[0] / f[0], 2.0, places=12)
+        # RPR samples, linear contacts: kappa_1 = K_N/(d max(P, P_unit)), K_N = 4e11 d
+        rpr = ws.parse_name("F30R2V1Vm3")
+        h = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(rpr, {}, 1000))
+        self.assertAlmostEqual(h[0] * 4e11 / punit, 1000, places=9)
+
 
 # ------------------------------------------------------------------ with LAMMPS
 
@@ -372,7 +399,8 @@ class ShortStudy(unittest.TestCase):
         self.assertEqual([r["branch"] for r in rows], ["loading"] * 3 + ["unloading"] * 2)
         np.testing.assert_allclose([float(r["P_star"]) for r in rows],
                                    [1, 10 ** 0.25, 10 ** 0.5, 10 ** 0.25, 1], rtol=1e-9)
-        self.assertTrue(all(r["E_factor"] == "0.01" for r in rows))
+        # --preset publication (the default): the physical stiffness at every stage
+        self.assertTrue(all(r["E_factor"] == "1" for r in rows))
         e = [float(r["e"]) for r in rows]
         self.assertLess(e[2], e[0])
         for name in ("compression.png", "coordination.png"):

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Cost per step of the study's fixes on top of pair + fix nve/sphere (in.fixcost).
+
+    /usr/bin/python3 bench/fixcost/run_fixcost.py --restart DIR/stages/000.restart
+        [--np 1] [--steps 2000] [--rounds 5] [--lmp build/lmp] [--check 100,10]
+
+Each round runs every variant once (nve, cell, visc, full at each --check), in a rotating
+order; the report gives per variant the median loop time, the LAMMPS "Modify" share and
+the added cost against `nve` of the same round (median over the rounds).
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def run(args, variant, check):
+    cmd = [args.lmp, "-in", "in.fixcost", "-log", "none", "-nocite", "-var", "restart",
+           os.path.abspath(args.restart), "-var", "variant", variant, "-var", "steps",
+           str(args.steps), "-var", "check", str(check)]
+    if args.np > 1:
+        cmd = ["mpirun", "-np", str(args.np)] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    text = subprocess.run(cmd, cwd=HERE, env=env, capture_output=True, text=True,
+                          check=True).stdout
+    timed = text[text.index("BENCH_TIMED_RUN"):]
+    loop = float(re.search(r"Loop time of (\S+)", timed).group(1))
+    modify = float(re.search(r"^Modify\s*\|.*\|\s*(\S+)\s*$", timed, re.M).group(1))
+    pair = float(re.search(r"^Pair\s*\|.*\|\s*(\S+)\s*$", timed, re.M).group(1))
+    return loop, modify, pair
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--restart", required=True)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--check", default="100,10")
+    ap.add_argument("--lmp", default=os.path.join(HERE, "..", "..", "build", "lmp"))
+    args = ap.parse_args()
+    args.lmp = os.path.abspath(args.lmp)
+    variants = [("nve", 100), ("cell", 100), ("visc", 100)] + \
+        [("full", int(c)) for c in args.check.split(",")]
+    results = {v: [] for v in variants}
+    for r in range(args.rounds):
+        order = variants[r % len(variants):] + variants[:r % len(variants)]
+        for v in order:
+            results[v].append(run(args, *v))
+    print(f"{args.steps} steps, {args.np} rank(s), {args.rounds} rounds; restart "
+          f"{args.restart}\n")
+    print("| variant | loop time (s) | Modify % | Pair % | added to nve (median of rounds) |")
+    print("|---|--:|--:|--:|--:|")
+    for v in variants:
+        loops = [x[0] for x in results[v]]
+        added = [x[0] / n[0] - 1 for x, n in zip(results[v], results[("nve", 100)])]
+        name = v[0] if v[0] != "full" else f"full, check {v[1]}"
+        print(f"| {name} | {statistics.median(loops):.3f} | "
+              f"{statistics.median(x[1] for x in results[v]):.1f} | "
+              f"{statistics.median(x[2] for x in results[v]):.1f} | "
+              f"{100 * statistics.median(added):+.1f} % |")
+
+
+if __name__ == "__main__":
+    main()

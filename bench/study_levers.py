@@ -1,0 +1,224 @@
+#!/usr/bin/python3
+"""Speed against error on the reference cycle F30V1Vm3 (isotropic 1e-3 -> 1e4 -> 1e-3).
+
+    /usr/bin/python3 bench/study_levers.py [--cells 5] [--np 1] [--jobs 2] [--out DIR]
+                                           [--only NAME,...] [--table-only]
+
+Each configuration below is one run of tools/wetgran_study.py on the same prepared specimen
+(stage 0 of the first configuration, loaded with --specimen), so that the differences come
+from the settings and not from another specimen. For each it reports the steps and the wall
+time of the 57 stages and the largest |de| and |dz_c| against the reference run, over all
+states and split into the three ranges of the cycle: Regime I (loading, P* <= 0.01), the
+collapse (loading, 0.01 < P* <= 3.2) and the rest (loading above 3.2, then unloading).
+The null test (the recommended settings with the time step 4 % smaller) measures how far
+two runs that should agree drift apart: the chaotic scatter of a path at this size. An error
+below it is no error that a setting could remove.
+
+Configurations run --jobs at a time (one rank each unless --np): keep the machine otherwise
+idle when the wall times matter; the steps do not depend on the load. The driver resumes
+finished runs, so a second call only rebuilds the tables (or use --table-only).
+
+Output in DIR (default bench/study-levers-N<N>): levers.csv, levers.md, speed_vs_error.png
+(time against the largest |de|), and one study folder per configuration.
+"""
+
+import argparse
+import concurrent.futures
+import csv
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(HERE)
+DRIVER = os.path.join(SOURCE, "tools", "wetgran_study.py")
+SAMPLE = "F30V1Vm3"
+
+# the settings of tools/wetgran_study.py before the levers, written out in full
+OLD = ["--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "0",
+       "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
+# --preset publication (the reference) and --preset quick, written out in full
+PUBLICATION = ["--soft", "1", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
+               "--dtoverlap", "1e-5", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
+QUICK = ["--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
+         "--dtoverlap", "1e-4", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
+
+
+def with_option(options, key, value):
+    out = list(options)
+    out[out.index(key) + 1] = value
+    return out
+
+
+# name: (driver options, what the configuration changes); "reference" is the one the errors
+# are measured against
+CONFIGS = {
+    "old_default": (OLD, "E/100 up to P* = 32 then physical, dt fixed per stage (0.25 of the "
+                         "critical step at overlap 0.01 d): the driver's settings before"),
+    "reference": (PUBLICATION, "--preset publication: physical E at every stage, dt = 0.25 of "
+                               "the stiffest contact's critical step (fix wetgran/timestep "
+                               "every 100 steps, floor 1e-5 d)"),
+    "reference_null": (with_option(PUBLICATION, "--dtfrac", "0.24"),
+                       "reference with dt 4 % smaller: the scatter of the path (null test)"),
+    "reference_half_dt": (with_option(PUBLICATION, "--dtfrac", "0.125"),
+                          "reference, dt halved"),
+    "reference_double_E": (PUBLICATION + ["--var", "E=140e9"], "reference, E doubled"),
+    "quick": (QUICK, "--preset quick: old default with the dt of the stiffest contact (floor "
+                     "1e-4 d)"),
+    "quick_null": (with_option(QUICK, "--dtfrac", "0.24"), "quick with dt 4 % smaller"),
+    "soft_0.1": (with_option(PUBLICATION, "--soft", "0.1"),
+                 "E/10 up to P* = 32 then physical, auto dt"),
+    "kappa_1000": (with_option(OLD, "--kappa", "1000"),
+                   "stiffness schedule kappa_1 >= 1000 (E/1260 for P* <= 1), dt fixed per stage"),
+    "kappa_1000_auto": (with_option(QUICK, "--kappa", "1000"), "kappa_1 >= 1000 + auto dt"),
+    "kappa_1000_auto_null": (with_option(with_option(QUICK, "--kappa", "1000"), "--dtfrac", "0.24"),
+                             "kappa_1000_auto with dt 4 % smaller"),
+    "quick_tvisc_half": (with_option(QUICK, "--tvisc", "5e-4"), "quick, background damping x2"),
+    "quick_check_1000": (with_option(QUICK, "--check", "1000"),
+                         "quick, equilibrium checked every 1000 steps"),
+}
+FIRST = "old_default"    # its stage 0 is the specimen of all the others
+
+
+def run_config(name, args):
+    options, _ = CONFIGS[name]
+    out = os.path.join(args.out, name)
+    cmd = [sys.executable, DRIVER, SAMPLE, "--cells", str(args.cells), "--np", str(args.np),
+           "--dumps", "none", "--no-figures", "--out", out] + options
+    if name != FIRST:
+        cmd += ["--specimen", os.path.join(args.out, FIRST)]
+    start = time.time()
+    with open(out + ".out", "w") as log:
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    if rc != 0:
+        raise RuntimeError(f"{name}: {' '.join(cmd)} exited with {rc} (see {out}.out)")
+    return time.time() - start
+
+
+def states(name, args):
+    path = os.path.join(args.out, name, "states.csv")
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def regime(row):
+    p, loading = float(row["P_star"]), row["branch"] == "loading"
+    if loading and p <= 0.0101:
+        return "I"
+    if loading and p <= 3.2:
+        return "collapse"
+    return "rest"
+
+
+def compare(rows, ref):
+    """largest |de| over all states and per range, largest |dz_c|"""
+    out = {"I": 0.0, "collapse": 0.0, "rest": 0.0, "dz_c": 0.0}
+    pairs = [(r, q) for r, q in zip(rows, ref) if float(q["P_star"]) > 0]
+    for r, q in pairs:
+        if abs(float(r["P_star"]) / float(q["P_star"]) - 1) > 1e-6 or r["branch"] != q["branch"]:
+            raise RuntimeError("the runs follow different programs")
+        key = regime(q)
+        out[key] = max(out[key], abs(float(r["e"]) - float(q["e"])))
+        out["dz_c"] = max(out["dz_c"], abs(float(r["z_c"]) - float(q["z_c"])))
+    out["de"] = max(out["I"], out["collapse"], out["rest"])
+    return out
+
+
+def table(args):
+    ref = states("reference", args)
+    results = []
+    for name, (options, what) in CONFIGS.items():
+        try:
+            rows = states(name, args)
+        except OSError:
+            continue
+        partial = len(rows) < len(ref)
+        if not rows or len(rows) > len(ref):
+            continue
+        cycle = [r for r in rows if float(r["P_star"]) > 0]
+        err = compare(rows, ref)
+        if partial:
+            what += f" (first {len(rows) - 1} stages only)"
+        results.append({"name": name, "what": what, "options": " ".join(options),
+                         "steps": sum(int(r["steps"]) for r in cycle),
+                         "wall_s": sum(float(r["wall_s"]) for r in cycle), **err})
+    fields = ["name", "steps", "wall_s", "de", "I", "collapse", "rest", "dz_c", "what",
+              "options"]
+    with open(os.path.join(args.out, "levers.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        for r in results:
+            w.writerow({k: (f"{r[k]:.5g}" if isinstance(r[k], float) else r[k]) for k in fields})
+    base = next((r for r in results if r["name"] == "reference"), None)
+    lines = [f"N = {4 * args.cells ** 3}, {args.np} rank(s) per run, {args.jobs} run(s) at a "
+             "time; errors against `reference`; steps and wall time of the 57 stages",
+             "",
+             "| configuration | steps | wall (s) | steps / reference | max abs(de) | Regime I "
+             "| collapse | rest | max abs(dz_c) | what |",
+             "|---|--:|--:|--:|--:|--:|--:|--:|--:|---|"]
+    for r in results:
+        ratio = r["steps"] / base["steps"] if base and "only" not in r["what"] else float("nan")
+        lines.append(f"| {r['name']} | {r['steps']} | {r['wall_s']:.0f} | {ratio:.3f} | "
+                     f"{r['de']:.4f} | {r['I']:.4f} | {r['collapse']:.4f} | {r['rest']:.4f} | "
+                     f"{r['dz_c']:.3f} | {r['what']} |")
+    with open(os.path.join(args.out, "levers.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    plot(results, args)
+
+
+def plot(results, args):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for r in results:
+        if r["name"] == "reference" or "only" in r["what"]:
+            continue
+        ax.scatter(r["wall_s"], max(r["de"], 1e-4), color="k" if "null" in r["name"] else "C0")
+        ax.annotate(r["name"], (r["wall_s"], max(r["de"], 1e-4)), fontsize=7,
+                    xytext=(4, 2), textcoords="offset points")
+    null = next((r for r in results if r["name"] == "reference_null"), None)
+    if null:
+        ax.axhline(null["de"], color="0.6", ls="--", lw=0.8)
+        ax.text(ax.get_xlim()[0], null["de"], " scatter of the path (null test)", fontsize=7,
+                va="bottom", color="0.4")
+    ax.axhline(0.01, color="C3", ls=":", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the cycle (s)")
+    ax.set_ylabel("largest |e - e_reference| over the states")
+    ax.set_title(f"{SAMPLE}, N = {4 * args.cells ** 3}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "speed_vs_error.png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cells", type=int, default=5)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out")
+    ap.add_argument("--only", help="comma-separated configuration names")
+    ap.add_argument("--table-only", action="store_true")
+    args = ap.parse_args()
+    args.out = os.path.abspath(args.out or os.path.join(HERE, f"study-levers-N{4 * args.cells ** 3}"))
+    os.makedirs(args.out, exist_ok=True)
+    if not args.table_only:
+        names = args.only.split(",") if args.only else list(CONFIGS)
+        unknown = [n for n in names if n not in CONFIGS]
+        if unknown:
+            sys.exit(f"unknown configuration(s) {unknown}; known: {list(CONFIGS)}")
+        if not os.path.exists(os.path.join(args.out, FIRST, "states.csv")):
+            print(f"{FIRST}: {run_config(FIRST, args):.0f} s", flush=True)
+        rest = [n for n in names if n != FIRST]
+        with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+            for name, wall in zip(rest, pool.map(lambda n: run_config(n, args), rest)):
+                print(f"{name}: {wall:.0f} s", flush=True)
+    table(args)
+
+
+if __name__ == "__main__":
+    main()
