@@ -3,6 +3,7 @@
 
     /usr/bin/python3 bench/study_levers.py [--cells 5] [--np 1] [--jobs 2] [--out DIR]
                                            [--only NAME,...] [--table-only]
+    /usr/bin/python3 bench/study_levers.py --ensemble 1,2,3,4,5 [--cells 5] [--out DIR]
 
 Each configuration below is one run of tools/wetgran_study.py on the same prepared specimen
 (stage 0 of the first configuration, loaded with --specimen), so that the differences come
@@ -10,9 +11,14 @@ from the settings and not from another specimen. For each it reports the steps a
 time of the 57 stages and the largest |de| and |dz_c| against the reference run, over all
 states and split into the three ranges of the cycle: Regime I (loading, P* <= 0.01), the
 collapse (loading, 0.01 < P* <= 3.2) and the rest (loading above 3.2, then unloading).
-The null test (the recommended settings with the time step 4 % smaller) measures how far
+The null test (the reference settings with the time step 4 % smaller) measures how far
 two runs that should agree drift apart: the chaotic scatter of a path at this size. An error
 below it is no error that a setting could remove.
+
+--ensemble SEEDS: for each seed a fresh specimen, loaded with --preset quick and, from the
+same specimen, with --preset publication; ensemble.md gives per range the mean over the
+specimens of e_quick - e_publication with its standard error (the bias of quick, which the
+scatter of single paths hides) and the scatter of e between specimens.
 
 Configurations run --jobs at a time (one rank each unless --np): keep the machine otherwise
 idle when the wall times matter; the steps do not depend on the load. The driver resumes
@@ -64,6 +70,9 @@ CONFIGS = {
     "reference_half_dt": (with_option(PUBLICATION, "--dtfrac", "0.125"),
                           "reference, dt halved"),
     "reference_double_E": (PUBLICATION + ["--var", "E=140e9"], "reference, E doubled"),
+    "reference_slow_ramp": (PUBLICATION + ["--var", "erate=2", "--var", "rampsteps=20000"],
+                            "reference, the prepared specimen stiffened by factors of 2 "
+                            "over 20000 steps each (instead of 10 over 2000)"),
     "quick": (QUICK, "--preset quick: old default with the dt of the stiffest contact (floor "
                      "1e-4 d)"),
     "quick_null": (with_option(QUICK, "--dtfrac", "0.24"), "quick with dt 4 % smaller"),
@@ -139,7 +148,7 @@ def table(args):
         cycle = [r for r in rows if float(r["P_star"]) > 0]
         err = compare(rows, ref)
         if partial:
-            what += f" (first {len(rows) - 1} stages only)"
+            what += f" (first {len(rows)} stages only)"
         results.append({"name": name, "what": what, "options": " ".join(options),
                          "steps": sum(int(r["steps"]) for r in cycle),
                          "wall_s": sum(float(r["wall_s"]) for r in cycle), **err})
@@ -169,29 +178,92 @@ def table(args):
 
 
 def plot(results, args):
+    """largest |de| (all states: filled; Regime I: open) against the steps of the cycle"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
     for r in results:
         if r["name"] == "reference" or "only" in r["what"]:
             continue
-        ax.scatter(r["wall_s"], max(r["de"], 1e-4), color="k" if "null" in r["name"] else "C0")
-        ax.annotate(r["name"], (r["wall_s"], max(r["de"], 1e-4)), fontsize=7,
-                    xytext=(4, 2), textcoords="offset points")
+        x = r["steps"] / 1e6
+        color = "k" if "null" in r["name"] else "C0"
+        ax.scatter(x, max(r["de"], 1e-4), color=color)
+        ax.scatter(x, max(r["I"], 1e-4), facecolors="none", edgecolors=color)
+        ax.annotate(r["name"], (x, max(r["de"], 1e-4)), fontsize=7, xytext=(4, 2),
+                    textcoords="offset points")
     null = next((r for r in results if r["name"] == "reference_null"), None)
     if null:
         ax.axhline(null["de"], color="0.6", ls="--", lw=0.8)
-        ax.text(ax.get_xlim()[0], null["de"], " scatter of the path (null test)", fontsize=7,
-                va="bottom", color="0.4")
+        ax.text(0.45, null["de"] * 0.93, "reference null test (dt 4 % smaller)", fontsize=7,
+                color="0.4", transform=ax.get_yaxis_transform())
     ax.axhline(0.01, color="C3", ls=":", lw=0.8)
+    ax.text(0.02, 0.0105, "0.01", fontsize=7, color="C3", transform=ax.get_yaxis_transform())
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("wall time of the cycle (s)")
-    ax.set_ylabel("largest |e - e_reference| over the states")
-    ax.set_title(f"{SAMPLE}, N = {4 * args.cells ** 3}")
+    ax.set_xlabel("steps of the 57 stages (millions)")
+    ax.set_ylabel("largest |e - e_reference|: all states (filled), Regime I (open)")
+    ax.set_title(f"{SAMPLE}, N = {4 * args.cells ** 3}, same specimen")
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "speed_vs_error.png"), dpi=120)
+
+
+def ensemble(args, seeds):
+    """quick against publication over specimens (seeds): the bias of quick per range, as the
+    mean over the seeds of the paired difference e_quick - e_publication with its standard
+    error, and the scatter between specimens (standard deviation of e_publication)."""
+    import statistics as st
+    runs = {}
+    for seed in seeds:
+        quick = os.path.join(args.out, f"seed{seed}_quick")
+        pub = os.path.join(args.out, f"seed{seed}_publication")
+        if not args.table_only:
+            for out, options, extra in ((quick, QUICK, []),
+                                        (pub, PUBLICATION, ["--specimen", quick])):
+                cmd = [sys.executable, DRIVER, SAMPLE, "--cells", str(args.cells), "--np",
+                       str(args.np), "--dumps", "none", "--no-figures", "--seed", str(seed),
+                       "--out", out] + options + extra
+                with open(out + ".out", "w") as log:
+                    if subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT) != 0:
+                        raise RuntimeError(f"{' '.join(cmd)} failed (see {out}.out)")
+        try:
+            rows = [list(csv.DictReader(open(os.path.join(d, "states.csv")))) for d in (quick, pub)]
+        except OSError:
+            continue
+        if len(rows[0]) == len(rows[1]):
+            runs[seed] = rows
+    if len(runs) < 2:
+        print("ensemble: fewer than 2 complete seeds")
+        return
+    n = len(runs)
+    first = next(iter(runs.values()))[1]
+    lines = [f"N = {4 * args.cells ** 3}, seeds {sorted(runs)}: e_quick - e_publication per "
+             "state, mean over the specimens and its standard error; sd(e_pub): scatter of "
+             "e between specimens", "",
+             "| range | states | largest abs(mean difference) | its standard error | largest "
+             "sd(e_pub) between specimens | steps quick / publication |",
+             "|---|--:|--:|--:|--:|--:|"]
+    ranges = {}
+    for k, state in enumerate(first):
+        if float(state["P_star"]) <= 0:
+            continue
+        diffs = [float(r[0][k]["e"]) - float(r[1][k]["e"]) for r in runs.values()]
+        pubs = [float(r[1][k]["e"]) for r in runs.values()]
+        mean, se = st.mean(diffs), st.stdev(diffs) / n ** 0.5
+        entry = ranges.setdefault(regime(state), {"states": 0, "mean": 0.0, "se": 0.0, "sd": 0.0})
+        entry["states"] += 1
+        if abs(mean) > abs(entry["mean"]):
+            entry["mean"], entry["se"] = mean, se
+        entry["sd"] = max(entry["sd"], st.stdev(pubs))
+    steps = [sum(int(x["steps"]) for x in r[0]) / sum(int(x["steps"]) for x in r[1])
+             for r in runs.values()]
+    for key in ("I", "collapse", "rest"):
+        e = ranges[key]
+        lines.append(f"| {key} | {e['states']} | {e['mean']:+.4f} | {e['se']:.4f} | "
+                     f"{e['sd']:.4f} | {st.mean(steps):.3f} |")
+    with open(os.path.join(args.out, "ensemble.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 def main():
@@ -203,9 +275,15 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--only", help="comma-separated configuration names")
     ap.add_argument("--table-only", action="store_true")
+    ap.add_argument("--ensemble", metavar="SEEDS",
+                    help="instead: quick against publication on the specimens of these seeds "
+                         "(e.g. 1,2,3,4,5), ensemble.md")
     args = ap.parse_args()
     args.out = os.path.abspath(args.out or os.path.join(HERE, f"study-levers-N{4 * args.cells ** 3}"))
     os.makedirs(args.out, exist_ok=True)
+    if args.ensemble:
+        ensemble(args, [int(x) for x in args.ensemble.split(",")])
+        return
     if not args.table_only:
         names = args.only.split(",") if args.only else list(CONFIGS)
         unknown = [n for n in names if n not in CONFIGS]

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 bench/fixcost/run_fixcost.py --restart DIR/stages/000.restart
         [--np 1] [--steps 2000] [--rounds 5] [--lmp build/lmp] [--check 100,10]
+        [--plugins A.so,B.so --lmp STOCK_LMP]   (two builds of the package, same run)
 
 Each round runs every variant once (nve, cell, visc, full at each --check), in a rotating
 order; the report gives per variant the median loop time, the LAMMPS "Modify" share and
@@ -17,10 +18,11 @@ import subprocess
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run(args, variant, check):
+def run(args, variant, check, plugin):
     cmd = [args.lmp, "-in", "in.fixcost", "-log", "none", "-nocite", "-var", "restart",
            os.path.abspath(args.restart), "-var", "variant", variant, "-var", "steps",
-           str(args.steps), "-var", "check", str(check)]
+           str(args.steps), "-var", "check", str(check), "-var", "plugin", plugin,
+           "-var", "useplugin", "0" if plugin == "none" else "1"]
     if args.np > 1:
         cmd = ["mpirun", "-np", str(args.np)] + cmd
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -42,23 +44,29 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--check", default="100,10")
     ap.add_argument("--lmp", default=os.path.join(HERE, "..", "..", "build", "lmp"))
+    ap.add_argument("--plugins", default="none",
+                    help="comma-separated wetgranplugin.so builds to compare (with a stock --lmp)")
     args = ap.parse_args()
     args.lmp = os.path.abspath(args.lmp)
-    variants = [("nve", 100), ("cell", 100), ("visc", 100)] + \
-        [("full", int(c)) for c in args.check.split(",")]
+    plugins = [p if p == "none" else os.path.abspath(p) for p in args.plugins.split(",")]
+    variants = [(p, v, c) for p in plugins for v, c in
+                [("nve", 100), ("cell", 100), ("visc", 100)] +
+                [("full", int(c)) for c in args.check.split(",")]]
     results = {v: [] for v in variants}
     for r in range(args.rounds):
         order = variants[r % len(variants):] + variants[:r % len(variants)]
-        for v in order:
-            results[v].append(run(args, *v))
+        for p, v, c in order:
+            results[(p, v, c)].append(run(args, v, c, p))
     print(f"{args.steps} steps, {args.np} rank(s), {args.rounds} rounds; restart "
           f"{args.restart}\n")
-    print("| variant | loop time (s) | Modify % | Pair % | added to nve (median of rounds) |")
-    print("|---|--:|--:|--:|--:|")
+    print("| build | variant | loop time (s) | Modify % | Pair % | added to nve (median of "
+          "rounds) |")
+    print("|---|---|--:|--:|--:|--:|")
     for v in variants:
         loops = [x[0] for x in results[v]]
-        added = [x[0] / n[0] - 1 for x, n in zip(results[v], results[("nve", 100)])]
-        name = v[0] if v[0] != "full" else f"full, check {v[1]}"
+        added = [x[0] / n[0] - 1 for x, n in zip(results[v], results[(v[0], "nve", 100)])]
+        name = v[1] if v[1] != "full" else f"full, check {v[2]}"
+        name = f"{os.path.basename(os.path.dirname(v[0])) if v[0] != 'none' else 'lmp'} | {name}"
         print(f"| {name} | {statistics.median(loops):.3f} | "
               f"{statistics.median(x[1] for x in results[v]):.1f} | "
               f"{statistics.median(x[2] for x in results[v]):.1f} | "

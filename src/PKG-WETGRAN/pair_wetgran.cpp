@@ -55,7 +55,10 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
-  no_virial_fdotr_compute = 1;    // forces are tallied with ev_tally_xyz()
+  // the global virial from sum x.f over owned and ghost grains after the force loop (the
+  // forces are pairwise, equal and opposite); ev_tally_xyz() only for per-atom virials or
+  // newton off
+  no_virial_fdotr_compute = 0;
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 1;
   nondefault_history_transfer = 1;    // parity per slot, see HistoryLayout
@@ -552,15 +555,13 @@ double PairWetgran::init_one(int i, int j)
    The interaction law of one pair (MODEL 2): geometry once, then each
    mechanism. del = x_j - x_i, rsq = |del|^2. History is read from hist and,
    when advance is true, advanced in place (never during setup, so that a
-   run continues exactly after a restart). type_constants: d_ij and m_ij may
-   come from the type pair (PairParams::uniform, set by the force loop).
+   run continues exactly after a restart).
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
 WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, double rsq,
                                           const GrainArrays &g, const PairParams &p, double *hist,
-                                          bool advance, bool type_constants,
-                                          PairForces &out) const
+                                          bool advance, PairForces &out) const
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
   const double ri = g.radius[i], rj = g.radius[j];
@@ -592,8 +593,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   out.interacting = contact || bridged;
   if (!out.interacting) return;
 
-  const bool uniform = type_constants && p.uniform;
-  const double dij = uniform ? p.dij : 4.0 * ri * rj / (ri + rj);    // 2 d_i d_j / (d_i + d_j)
+  const double dij = 4.0 * ri * rj / (ri + rj);    // d_ij = 2 d_i d_j / (d_i + d_j)
   const double *vi = g.v[i], *vj = g.v[j];
   const double *wi = g.omega[i], *wj = g.omega[j];
   const double dt = advance ? update->dt : 0.0;
@@ -623,8 +623,8 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
         hist[layout.gap_rate] = gap_rate;
       else if (reuse_rates && previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
-      const double meff = uniform ? p.meff : g.rmass[i] * g.rmass[j] / (g.rmass[i] + g.rmass[j]);
-      out.fn += normal_damping(p.damping, meff, kn, gap_rate);
+      const double mi = g.rmass[i], mj = g.rmass[j];
+      out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
     }
   }
   if (advance && track_overlap) hist[layout.overlap_prev] = overlap;
@@ -760,7 +760,7 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
       if (bridged || rsq <= reach * reach) {
         const double del[3] = {delx, dely, delz};
         interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, rsq, grains, p, hist, update_history,
-                                                   true, out);
+                                                   out);
       }
       if (!out.interacting) {
         if (history && touch[jj] && update_history) {
@@ -809,7 +809,7 @@ void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
   const double *xi = atom->x[i], *xj = atom->x[j];
   const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
   interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, dot3(del, del), grain_arrays(), p, hist,
-                                             false, false, out);
+                                             false, out);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -830,49 +830,11 @@ void PairWetgran::compute(int eflag, int vflag)
     reuse_rates = stored_rates_valid && fix_history && fix_history->velocities_unchanged();
   // grains inserted into an empty box (fix pour): the time step check once they exist
   if (!time_step_checked && atom->natoms > 0) check_time_step();
-  update_type_constants();
   (this->*compute_kernel)(eflag, vflag);
+  if (vflag_fdotr) virial_fdotr_compute();
   if (fix_history && update->setupflag == 0) {
     fix_history->history_advanced();
     stored_rates_valid = reuse_rates = true;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   d_ij and m_ij of the type pairs whose grains on this rank (owned and
-   ghost) all have one radius and one mass per type: the force loop then
-   reads them instead of dividing for every pair (the same operations on the
-   same values, so the forces are bitwise those of the per-pair formulas)
-------------------------------------------------------------------------- */
-
-void PairWetgran::update_type_constants()
-{
-  const int ntypes = atom->ntypes, nt = ntypes + 1;
-  const int nall = atom->nlocal + atom->nghost;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int *type = atom->type;
-  const double big = std::numeric_limits<double>::max();
-  // per type: min R, -max R, min m, -max m
-  type_range.assign(4 * nt, big);
-  for (int i = 0; i < nall; i++) {
-    double *range = &type_range[4 * type[i]];
-    range[0] = std::min(range[0], radius[i]);
-    range[1] = std::min(range[1], -radius[i]);
-    range[2] = std::min(range[2], rmass[i]);
-    range[3] = std::min(range[3], -rmass[i]);
-  }
-  for (int i = 1; i <= ntypes; i++) {
-    const double *a = &type_range[4 * i];
-    const bool uniform_i = a[0] == -a[1] && a[2] == -a[3];
-    for (int j = 1; j <= ntypes; j++) {
-      const double *b = &type_range[4 * j];
-      PairParams &p = params[i * nt + j];
-      p.uniform = uniform_i && b[0] == -b[1] && b[2] == -b[3];
-      if (!p.uniform) continue;
-      const double ri = a[0], rj = b[0], mi = a[2], mj = b[2];
-      p.dij = 4.0 * ri * rj / (ri + rj);
-      p.meff = mi * mj / (mi + mj);
-    }
   }
 }
 

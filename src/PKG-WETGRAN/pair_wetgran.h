@@ -45,11 +45,6 @@ namespace Wetgran {
     double mu_roll = 0.0, k_roll = 0.0;
     double mu_pivot = 0.0, k_pivot = 0.0;
     Bridge bridge;
-    // both types hold grains of one radius and one mass each (owned and ghost grains of this
-    // rank at the last force evaluation): then the kernel takes d_ij and m_ij from here
-    bool uniform = false;
-    double dij = 0.0;     // d_ij = 2 d_i d_j / (d_i + d_j)
-    double meff = 0.0;    // m_ij = m_i m_j / (m_i + m_j)
   };
 
   // The per-atom arrays the pair law reads, fetched once per force evaluation.
@@ -136,7 +131,6 @@ class PairWetgran : public Pair {
   double bridge_range(int, int);
   double rupture_range(double, double) const;
   void update_history_fix();
-  void update_type_constants();
   void check_time_step();
   [[noreturn]] void coincident_centres(int, int) const;
   [[noreturn]] void non_finite_force(int, int, double, double) const;
@@ -146,7 +140,7 @@ class PairWetgran : public Pair {
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::GrainArrays &,
-                               const Wetgran::PairParams &, double *, bool, bool,
+                               const Wetgran::PairParams &, double *, bool,
                                Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
@@ -186,7 +180,6 @@ class PairWetgran : public Pair {
   bool reuse_rates;                 // this setup reuses them (velocities unchanged since)
 
   std::vector<double> minrad, maxrad;    // radius range of each type
-  std::vector<double> type_range;        // update_type_constants(): per type min/max R, m
   double smallest_radius;                // over all grains (scaled meniscus volume)
   bool warned_long_bridge;               // D_r > R was reported
 

@@ -71,8 +71,8 @@ TEST(Timestep, TheDeepestOfManyContactsSetsTheStep)
 {
   // the wet gas: bridges pull the grains into contacts of several depths; the step is that
   // of the deepest (stiffest) overlap between grains whose masses and radii the test reads
-  const std::string wet = COEFF + " capillary maugis gamma " + num(GAMMA) + " theta 0 volume " +
-      num(VM);
+  const std::string wet =
+      COEFF + " capillary maugis gamma " + num(GAMMA) + " theta 0 volume " + num(VM);
   Sim s;
   wet_gas(s, "on", wet);
   s.cmd("pair_style wetgran dtcheck 1e-5");
