@@ -84,6 +84,10 @@ CONFIGS = {
     "kappa_1000_auto_null": (with_option(with_option(QUICK, "--kappa", "1000"), "--dtfrac", "0.24"),
                              "kappa_1000_auto with dt 4 % smaller"),
     "quick_tvisc_half": (with_option(QUICK, "--tvisc", "5e-4"), "quick, background damping x2"),
+    "quick_tvisc_double": (with_option(QUICK, "--tvisc", "2e-3"),
+                           "quick, background damping / 2"),
+    "reference_tvisc_double": (with_option(PUBLICATION, "--tvisc", "2e-3"),
+                               "reference, background damping / 2"),
     "quick_check_1000": (with_option(QUICK, "--check", "1000"),
                          "quick, equilibrium checked every 1000 steps"),
 }

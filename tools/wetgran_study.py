@@ -4,7 +4,7 @@
 Preparation, loading program, table and figures of one sample:
 
     wetgran_study.py SAMPLE [--cells n | --N N] [--np K] [--pmax P] [--out DIR] [--lmp PATH]
-                     [--loops P[:Q],...] [--dry-at P] [--soft F] [--pswitch P] ...
+                     [--preset publication|quick] [--loops P[:Q],...] [--dry-at P] ...
     wetgran_study.py --list                 the sample names of SCENES.md 3
     wetgran_study.py SAMPLE --show          the sample and its program, without running
 
