@@ -94,19 +94,24 @@ CONFIGS = {
 FIRST = "old_default"    # its stage 0 is the specimen of all the others
 
 
-def run_config(name, args):
-    options, _ = CONFIGS[name]
-    out = os.path.join(args.out, name)
+def run_driver(args, out, options):
+    """one tools/wetgran_study.py run into the folder out (its output in out.out); the wall
+    time (s)"""
     cmd = [sys.executable, DRIVER, SAMPLE, "--cells", str(args.cells), "--np", str(args.np),
            "--dumps", "none", "--no-figures", "--out", out] + options
-    if name != FIRST:
-        cmd += ["--specimen", os.path.join(args.out, FIRST)]
     start = time.time()
     with open(out + ".out", "w") as log:
         rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
     if rc != 0:
-        raise RuntimeError(f"{name}: {' '.join(cmd)} exited with {rc} (see {out}.out)")
+        raise RuntimeError(f"{' '.join(cmd)} exited with {rc} (see {out}.out)")
     return time.time() - start
+
+
+def run_config(name, args):
+    options, _ = CONFIGS[name]
+    if name != FIRST:
+        options = options + ["--specimen", os.path.join(args.out, FIRST)]
+    return run_driver(args, os.path.join(args.out, name), options)
 
 
 def states(name, args):
@@ -222,14 +227,8 @@ def ensemble(args, seeds):
         quick = os.path.join(args.out, f"seed{seed}_quick")
         pub = os.path.join(args.out, f"seed{seed}_publication")
         if not args.table_only:
-            for out, options, extra in ((quick, QUICK, []),
-                                        (pub, PUBLICATION, ["--specimen", quick])):
-                cmd = [sys.executable, DRIVER, SAMPLE, "--cells", str(args.cells), "--np",
-                       str(args.np), "--dumps", "none", "--no-figures", "--seed", str(seed),
-                       "--out", out] + options + extra
-                with open(out + ".out", "w") as log:
-                    if subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT) != 0:
-                        raise RuntimeError(f"{' '.join(cmd)} failed (see {out}.out)")
+            run_driver(args, quick, QUICK + ["--seed", str(seed)])
+            run_driver(args, pub, PUBLICATION + ["--seed", str(seed), "--specimen", quick])
         try:
             rows = [list(csv.DictReader(open(os.path.join(d, "states.csv")))) for d in (quick, pub)]
         except OSError:

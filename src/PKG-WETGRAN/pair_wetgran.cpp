@@ -970,7 +970,7 @@ double PairWetgran::contact_critical_step(double overlap_fraction, double &deepe
 void PairWetgran::check_time_step()
 {
   int ci = 0, cj = 0;
-  const double critical = critical_time_step(ci, cj, check_overlap);
+  const double critical = critical_time_step(ci, cj);
   if (ci == 0) return;    // no grains yet (fix pour): checked once they are inserted
   time_step_checked = true;
 

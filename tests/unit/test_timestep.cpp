@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace wetgran_test;
 
@@ -138,27 +141,19 @@ TEST(Timestep, SplitRunsAndRestartsTakeTheSameSteps)
 
 TEST(Timestep, BadInputIsRefused)
 {
-  auto msg = error_message([](Sim &s) {
-    two_grains(s, D, D, -1e-4 * D, COEFF);
-    s.cmd("fix dt all wetgran/timestep 0");
-  });
-  EXPECT_NE(msg.find("N must be > 0, got 0"), std::string::npos) << msg;
-  msg = error_message([](Sim &s) {
-    two_grains(s, D, D, -1e-4 * D, COEFF);
-    s.cmd("fix dt all wetgran/timestep 10 fraction 1.5");
-  });
-  EXPECT_NE(msg.find("'fraction' must be in (0, 1], got 1.5"), std::string::npos) << msg;
-  msg = error_message([](Sim &s) {
-    two_grains(s, D, D, -1e-4 * D, COEFF);
-    s.cmd("fix dt all wetgran/timestep 10 skin 2");
-  });
-  EXPECT_NE(msg.find("unknown keyword 'skin'"), std::string::npos) << msg;
-  msg = error_message([](Sim &s) {
-    two_grains(s, D, D, -1e-4 * D, COEFF);
-    s.cmd("pair_style gran/hertz/history 1e5 NULL 0 NULL 0.3 0");
-    s.cmd("pair_coeff * *");
-    s.cmd("fix dt all wetgran/timestep 10");
-    s.cmd("run 1");
-  });
-  EXPECT_NE(msg.find("requires pair_style wetgran"), std::string::npos) << msg;
+  // the commands after two grains in contact, and the message each must give
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"fix dt all wetgran/timestep 0", "N must be > 0, got 0"},
+      {"fix dt all wetgran/timestep 10 fraction 1.5", "'fraction' must be in (0, 1], got 1.5"},
+      {"fix dt all wetgran/timestep 10 skin 2", "unknown keyword 'skin'"},
+      {"pair_style gran/hertz/history 1e5 NULL 0 NULL 0.3 0\npair_coeff * *\n"
+       "fix dt all wetgran/timestep 10\nrun 1",
+       "requires pair_style wetgran"}};
+  for (const auto &c : cases) {
+    const auto msg = error_message([&](Sim &s) {
+      two_grains(s, D, D, -1e-4 * D, COEFF);
+      s.cmds(c.first);
+    });
+    EXPECT_NE(msg.find(c.second), std::string::npos) << c.first << ": " << msg;
+  }
 }
