@@ -4,7 +4,8 @@
 Preparation, loading program, table and figures of one sample:
 
     wetgran_study.py SAMPLE [--cells n | --N N] [--np K] [--pmax P] [--out DIR] [--lmp PATH]
-                     [--preset publication|quick] [--loops P[:Q],...] [--dry-at P] ...
+                     [--preset thesis|damped|quick] [--loops P[:Q],...] [--dry-at P] ...
+    wetgran_study.py SAMPLE --seeds 1-8 [--jobs J] [options]   an ensemble of specimens
     wetgran_study.py --list                 the sample names of SCENES.md 3
     wetgran_study.py SAMPLE --show          the sample and its program, without running
 
@@ -30,10 +31,15 @@ stage (examples/study/in.stage) per prescribed P* (sigma_1* for O samples) from 
 (1e-3) up to --pmax by factors 10^(1/4), and back down to --pmin. --loops P:Q adds an
 unload-reload loop from P down to Q (default P/100) and back to P on the way up;
 --dry-at P removes the capillary forces at P on the way up and then unloads (dry) to
---pmin. Stiffness and time step (--preset, doc/benchmarks.md): "publication" (the default)
-loads with the physical stiffness at every stage, "quick" with E (or K_N) times 0.01 while
-the largest P* so far is at most --pswitch (32) and the physical value from there on; the
-preparation runs at E/100 (--prep-soft) and the stiffness is raised in steps (in.stage).
+--pmin. Protocol (--preset, doc/results.md): "thesis" (the default) is the thesis' protocol
+(SCENES.md 1.5): the physical stiffness from the aggregation on, only the contact damping
+(--tvisc 0), a cell of the total grain mass (--mfac 1), criterion 4 on the total kinetic
+energy per grain (--energy total). "damped" prepares at E/100 (--prep-soft 0.01; the first
+stage raises the stiffness in steps, in.stage), adds background damping (--tvisc 1e-3) and
+uses a light cell (--mfac 0.03) and the translational kinetic energy; "quick" is damped with
+E (or K_N) times 0.01 while the largest P* so far is at most --pswitch (32).
+Polydisperse samples use the Soulie capillary law (the thesis, 3.2.2.3; --var law=maugis
+for the other).
 The time step is 0.25 (--dtfrac) of the critical step of the stiffest contact present, reset
 every 100 steps (--dtauto, fix wetgran/timestep); --dtauto 0 fixes it per stage at the
 critical step of the overlap --dtoverlap.
@@ -261,16 +267,27 @@ def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
     return factors
 
 
-# --preset: the stiffness and time step settings recommended per use (doc/benchmarks.md,
-# "Recommended settings"); explicit options override them
+# --preset: the protocol settings per use (doc/results.md, doc/benchmarks.md); explicit
+# options override them
 PRESETS = {
-    # physical stiffness at every stage, dt = 0.25 of the stiffest contact's critical step
-    "publication": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-                    "dtoverlap": 1e-5, "prep_soft": 0.01},
-    # E/100 up to P* = 32 (e of Regime I about 0.03 below the physical stiffness)
+    # the thesis' protocol (SCENES.md 1.5): the physical stiffness from the aggregation on,
+    # only the contact damping (no background damping), a cell of the total grain mass,
+    # criterion 4 on the total (translational + rotational) kinetic energy per grain;
+    # dt = 0.25 of the critical step of the stiffest contact present
+    "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
+               "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 0.0, "mfac": 1.0,
+               "energy": "total"},
+    # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
+    # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
+    "damped": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
+               "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "mfac": 0.03,
+               "energy": "translational"},
+    # damped, and E/100 up to P* = 32
     "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-              "dtoverlap": 1e-4, "prep_soft": 0.01},
+              "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "mfac": 0.03,
+              "energy": "translational"},
 }
+DEFAULT_PRESET = "thesis"
 
 
 def material_value(name, overrides):
@@ -373,6 +390,11 @@ class Study:
         # the preparation at most at prep_soft (a stiffer stage 1 raises it in steps)
         self.efac = [min(factors[0], args.prep_soft)] + factors
         self.child = None
+        self.tag = ""        # prefix of the progress lines (the seed, in an ensemble)
+
+    def say(self, *items, **kw):
+        kw.setdefault("flush", True)
+        print(self.tag + " ".join(str(x) for x in items), **kw)
 
     # settings that determine the results: a rerun must give the same ones
     def settings(self):
@@ -382,7 +404,7 @@ class Study:
                 "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "kappa": a.kappa,
                 "prep_soft": a.prep_soft,
                 "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
-                "tvisc": a.tvisc, "mfac": a.mfac, "max_steps": a.max_steps,
+                "tvisc": a.tvisc, "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
                 "vars": dict(sorted(a.var.items())),
@@ -480,7 +502,7 @@ class Study:
         log = self.path(n, "log")
         variables = self.lammps_vars()
         variables.update({"efac": f"{self.efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
-                          "tvisc": f"{a.tvisc:g}", "check": str(a.check),
+                          "tvisc": f"{a.tvisc:g}", "check": str(a.check), "energy": a.energy,
                           "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
                           "restart": names["restart"], "row": names["row"],
                           "scales": scales_tmp, "dumps": "1" if self.dump_state(None) else "0",
@@ -494,7 +516,7 @@ class Study:
         self.copy_prepare_row()
         for line in text.splitlines():
             if line.startswith("WARNING: ") and "step limit" in line:
-                print(f"  {line}", flush=True)
+                self.say(f"  {line}", flush=True)
         return wall
 
     def adopt_specimen(self):
@@ -564,6 +586,7 @@ class Study:
             "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
             "dtauto": str(a.dtauto), "dtcheck": f"{a.dtoverlap:g}",
             "tvisc": f"{a.tvisc:g}", "check": str(a.check), "tinertial": f"{a.tinertial:g}",
+            "energy": a.energy,
             "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
             "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
             "grains": names["grains"], "pairs": names["pairs"]})
@@ -638,7 +661,7 @@ class Study:
             if ((p >= lo) & (p <= hi)).sum() >= 2:
                 fit = wetgran_plots.fit_lambda(states, outdir, lo, hi)
                 made.append(os.path.join(outdir, "lambda_fit.png"))
-                print(f"lambda = {fit['lambda']:.4g} over {lo:g} <= P* <= {hi:g} (loading, "
+                self.say(f"lambda = {fit['lambda']:.4g} over {lo:g} <= P* <= {hi:g} (loading, "
                       f"{fit['n']} states, e_ref = {fit['e_ref']:.4g} at P* = {fit['pref']:g})")
         return made
 
@@ -646,21 +669,21 @@ class Study:
         a = self.args
         self.check_manifest()
         total = len(self.program)
-        print(self.sample.describe())
-        print(f"N = {4 * a.cells ** 3} grains, {total} stages after the preparation, "
+        self.say(self.sample.describe())
+        self.say(f"N = {4 * a.cells ** 3} grains, {total} stages after the preparation, "
               f"{a.np} rank(s), output {self.out}", flush=True)
         done_now, t0 = 0, time.time()
         walls = []
         last = max([n for n in range(0, total + 1) if self.completed(n)], default=None)
         if last is not None:
-            print(f"resuming: stages 0-{last} are completed" if last < total else
+            self.say(f"resuming: stages 0-{last} are completed" if last < total else
                   "all stages are completed", flush=True)
         for n in range(0, total + 1):
             if self.completed(n):
                 walls.append(self.row_value(n, "wall_s"))
                 continue
             if a.stop_after is not None and done_now >= a.stop_after:
-                print(f"stopped after {done_now} stage(s) (--stop-after); rerun to resume")
+                self.say(f"stopped after {done_now} stage(s) (--stop-after); rerun to resume")
                 break
             if n == 0:
                 wall = self.adopt_specimen() if a.specimen else self.prepare()
@@ -671,16 +694,16 @@ class Study:
             done_now += 1
             self.progress(n, total, wall, walls, t0)
             for w in warnings:
-                print(f"  {w}", flush=True)
+                self.say(f"  {w}", flush=True)
             if n > 0:
                 self.write_table()
         self.copy_prepare_row()
         table = self.write_table()
         if table and not a.no_figures:
             for png in self.figures(table):
-                print(f"figure {png}")
+                self.say(f"figure {png}")
         if table:
-            print(f"table {table}")
+            self.say(f"table {table}")
         return 0
 
     def row_value(self, n, column):
@@ -699,10 +722,114 @@ class Study:
             s = self.program[n - 1]
             what = f"{s['segment']:<11s} P*={s['P_star']:<9.4g}"
         eq = "" if row["equilibrium"] == "1" else "  (no equilibrium: step limit)"
-        print(f"stage {n:3d}/{total} {what} e={float(row['e']):.4f} z_c={float(row['z_c']):.3f} "
+        self.say(f"stage {n:3d}/{total} {what} e={float(row['e']):.4f} z_c={float(row['z_c']):.3f} "
               f"steps={int(float(row['steps']))} {_fmt_time(wall)} elapsed "
               f"{_fmt_time(time.time() - t0)} remaining ~{_fmt_time(remaining)}{eq}",
               flush=True)
+
+
+# ----------------------------------------------------------------------------- ensembles
+
+def parse_seeds(text):
+    """Seeds of --seeds: '1-8', '1,3,5' or '1-4,9'; StudyError on a bad list."""
+    seeds = []
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        lo, sep, hi = item.partition("-")
+        try:
+            first, last = int(lo), int(hi) if sep else int(lo)
+        except ValueError:
+            raise StudyError(f"--seeds {text}: '{item}' is not a seed or a range a-b") from None
+        if first < 1 or last < first:
+            raise StudyError(f"--seeds {text}: '{item}' (seeds are positive, ranges a-b "
+                             "with a <= b)")
+        seeds += range(first, last + 1)
+    if len(seeds) != len(set(seeds)) or not seeds:
+        raise StudyError(f"--seeds {text}: an empty list or a seed given twice")
+    return seeds
+
+
+class Ensemble:
+    """K specimens (seeds) of one sample: one study folder DIR/seed<k> each, --jobs of them
+    at a time (one LAMMPS run of --np ranks each), each resumable; then the per-state means
+    and standard errors (tools/wetgran_ensemble.py aggregate)."""
+
+    def __init__(self, args, sample, seeds):
+        self.args, self.sample, self.seeds = args, sample, seeds
+        self.out = os.path.abspath(args.out)
+        self.studies = []
+        self.stopping = False
+
+    def member_args(self, seed):
+        m = argparse.Namespace(**vars(self.args))
+        m.seed, m.seeds = seed, None
+        m.out = os.path.join(self.out, f"seed{seed}")
+        if self.args.specimen:
+            m.specimen = os.path.join(os.path.abspath(self.args.specimen), f"seed{seed}")
+        return m
+
+    def check_manifest(self):
+        """ensemble.json: the settings shared by the members (all but the seed and the
+        folder); a different command on the same DIR is an error. More seeds may be added."""
+        os.makedirs(self.out, exist_ok=True)
+        mine = Study(self.member_args(self.seeds[0]), self.sample).settings()
+        for key in ("seed", "specimen"):
+            mine.pop(key)
+        manifest = os.path.join(self.out, "ensemble.json")
+        if os.path.exists(manifest):
+            with open(manifest) as f:
+                theirs = json.load(f)
+            diff = [k for k in sorted(set(mine) | set(theirs)) if mine.get(k) != theirs.get(k)]
+            if diff:
+                lines = "\n".join(f"  {k}: recorded {theirs.get(k)!r}, now {mine.get(k)!r}"
+                                  for k in diff)
+                raise StudyError(f"{self.out} holds an ensemble with other settings:\n{lines}\n"
+                                 "give the same options to resume, another --out, or --fresh")
+        else:
+            _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
+
+    def run_member(self, seed):
+        if self.stopping:
+            return seed, "not started"
+        study = Study(self.member_args(seed), self.sample)
+        study.tag = f"[seed {seed}] "
+        self.studies.append(study)
+        try:
+            study.run()
+        except StudyError as err:
+            if self.stopping:
+                return seed, "interrupted"
+            first = str(err).splitlines()[0]
+            study.say(f"FAILED: {err}")
+            return seed, first
+        return seed, None
+
+    def kill_children(self):
+        self.stopping = True
+        for study in self.studies:
+            study.kill_child()
+
+    def run(self):
+        import concurrent.futures
+        import wetgran_ensemble as we
+        a = self.args
+        self.check_manifest()
+        print(f"{self.sample.describe()}\nensemble of {len(self.seeds)} specimens (seeds "
+              f"{', '.join(map(str, self.seeds))}), N = {4 * a.cells ** 3}, {a.jobs} at a time "
+              f"on {a.np} rank(s) each, output {self.out}", flush=True)
+        t0 = time.time()
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            results = list(pool.map(self.run_member, self.seeds))
+        failed = [(s, why) for s, why in results if why]
+        for seed, why in failed:
+            print(f"[seed {seed}] did not complete: {why}", file=sys.stderr, flush=True)
+        try:
+            we.aggregate(self.out, a.fit or we.LAMBDA_RANGE, figures=not a.no_figures)
+        except we.EnsembleError as err:
+            raise StudyError(str(err)) from None
+        print(f"ensemble {len(self.seeds) - len(failed)}/{len(self.seeds)} specimens complete, "
+              f"{_fmt_time(time.time() - t0)}; table {os.path.join(self.out, 'ensemble.csv')}, "
+              f"summary {os.path.join(self.out, 'summary.md')}", flush=True)
+        return 1 if failed else 0
 
 
 # --------------------------------------------------------------------------------- main
@@ -751,13 +878,15 @@ def parser():
     ap.add_argument("--mpirun", default="mpirun", help="MPI launcher (mpirun)")
     ap.add_argument("--oversubscribe", action="store_true",
                     help="pass --oversubscribe to mpirun (Open MPI, more ranks than cores)")
-    ap.add_argument("--preset", choices=sorted(PRESETS), default="publication",
-                    help="settings of the stiffness and the time step (publication: physical "
-                         "stiffness, dt of the stiffest contact; quick: E/100 up to P* = 32; "
-                         "doc/benchmarks.md); the options below override them")
+    ap.add_argument("--preset", choices=sorted(PRESETS), default=DEFAULT_PRESET,
+                    help="protocol settings (thesis, the default: physical stiffness from the "
+                         "aggregation on, no background damping, cell of the grain mass; "
+                         "damped: aggregation at E/100, background damping, light cell; "
+                         "quick: damped and E/100 up to P* = 32; doc/results.md); the "
+                         "options below override them")
     ap.add_argument("--soft", type=float,
-                    help="stiffness factor (E or K_N) of the soft stages (publication 1 = "
-                         "physical, quick 0.01)")
+                    help="stiffness factor (E or K_N) of the soft stages (thesis, damped 1 "
+                         "= physical, quick 0.01)")
     ap.add_argument("--pswitch", type=float,
                     help="the physical stiffness from the first P* above this (32)")
     ap.add_argument("--kappa", type=float,
@@ -765,7 +894,8 @@ def parser():
                          "kappa_1 >= KAPPA at the largest P* so far (0, the default: --soft/"
                          "--pswitch)")
     ap.add_argument("--prep-soft", type=float,
-                    help="stiffness factor of the preparation, at most that of stage 1 (0.01)")
+                    help="stiffness factor of the preparation, at most that of stage 1 "
+                         "(thesis 1; damped, quick 0.01)")
     ap.add_argument("--dtfrac", type=float, help="time step / critical step (0.25)")
     ap.add_argument("--dtauto", type=int,
                     help="fix wetgran/timestep every DTAUTO steps (100): dt = dtfrac x the "
@@ -773,10 +903,15 @@ def parser():
                          "critical step at overlap --dtoverlap, fixed per stage")
     ap.add_argument("--dtoverlap", type=float,
                     help="overlap/d of the pair's time step check (dtcheck) and the floor of "
-                         "fix wetgran/timestep (publication 1e-5, quick 1e-4)")
-    ap.add_argument("--tvisc", type=float, default=1e-3,
-                    help="background damping time (s) of fix viscous (1e-3; 0: none)")
-    ap.add_argument("--mfac", type=float, default=0.03, help="cell mass / grain mass (0.03)")
+                         "fix wetgran/timestep (thesis, damped 1e-5; quick 1e-4)")
+    ap.add_argument("--tvisc", type=float,
+                    help="background damping time (s) of fix viscous in the aggregation's "
+                         "last phase and in every stage (thesis 0 = none; damped, quick 1e-3)")
+    ap.add_argument("--mfac", type=float,
+                    help="cell mass / total grain mass (thesis 1; damped, quick 0.03)")
+    ap.add_argument("--energy", choices=("total", "translational"),
+                    help="kinetic energy of equilibrium criterion 4 (thesis total: "
+                         "translational + rotational; damped, quick translational)")
     ap.add_argument("--imax", type=float, default=1e-3, help="oedometric inertial number cap (1e-3)")
     ap.add_argument("--tinertial", type=float, default=0.0,
                     help="creep criterion of compute wetgran/equilibrium (inertial; 0: off)")
@@ -785,6 +920,9 @@ def parser():
                     help="step limit of each preparation phase (2000000)")
     ap.add_argument("--check", type=int, default=100, help="steps between equilibrium checks (100)")
     ap.add_argument("--seed", type=int, default=1, help="specimen seed: diameters, velocities (1)")
+    ap.add_argument("--seeds", help="an ensemble: one specimen per seed ('1-8', '1,3,5'), each "
+                                    "in DIR/seed<k>, aggregated in DIR/ensemble.csv")
+    ap.add_argument("--jobs", type=int, help="ensemble members run at once (cores / --np)")
     ap.add_argument("--var", type=_var, action="append", default=[], metavar="NAME=VALUE",
                     help="any other LAMMPS variable of examples/study (e.g. mu=0.5)")
     ap.add_argument("--dumps", default="all",
@@ -827,7 +965,13 @@ def main(argv=None):
             if getattr(args, key) is None:
                 setattr(args, key, value)
         args.var = dict(args.var)
-        args.out = args.out or f"study-{sample.name}-N{4 * args.cells ** 3}"
+        seeds = parse_seeds(args.seeds) if args.seeds else None
+        kind = "ensemble" if seeds else "study"
+        args.out = args.out or f"{kind}-{sample.name}-N{4 * args.cells ** 3}"
+        if args.jobs is None:
+            args.jobs = max(1, (os.cpu_count() or 1) // args.np)
+        if args.jobs < 1:
+            raise StudyError(f"--jobs must be 1 or more, got {args.jobs}")
         study = Study(args, sample)
         if args.show:
             print(sample.describe())
@@ -838,11 +982,15 @@ def main(argv=None):
             return 0
         if not os.path.exists(args.lmp):
             raise StudyError(f"no LAMMPS at {args.lmp} (give --lmp or WETGRAN_LMP)")
+        manifest = "ensemble.json" if seeds else "study.json"
         if args.fresh and os.path.isdir(args.out):
-            if os.listdir(args.out) and not os.path.exists(os.path.join(args.out, "study.json")):
-                raise StudyError(f"--fresh: {args.out} is not a study folder (no study.json); "
-                                 "not deleting it")
+            if os.listdir(args.out) and not os.path.exists(os.path.join(args.out, manifest)):
+                raise StudyError(f"--fresh: {args.out} is not a{'n' if seeds else ''} {kind} "
+                                 f"folder (no {manifest}); not deleting it")
             shutil.rmtree(args.out)
+        if seeds:
+            study = Ensemble(args, sample, seeds)
+            study.kill_child = study.kill_children
 
         def on_signal(signum, frame):
             study.kill_child()

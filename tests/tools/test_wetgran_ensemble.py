@@ -1,0 +1,329 @@
+#!/usr/bin/python3
+"""tools/wetgran_ensemble.py and wetgran_study.py --seeds: the per-state aggregation (mean,
+standard deviation, standard error over the members in equilibrium) and the paired
+comparison of two ensembles, against values computed here with numpy from the
+per-specimen tables; lambda and the end of Regime I of a member against a fit done here;
+bad ensembles. With WETGRAN_LMP (build/lmp): an ensemble of 3 short 32-grain specimens
+(2 at a time) whose ensemble.csv equals the aggregation of its members' tables, resumed
+after a kill with the same table as an uninterrupted run; the Soulie law selected for a
+polydisperse sample (the pair coefficients of its prepared specimen, read back from the
+restart file); a stage of the thesis' protocol (no background damping) that reaches the
+four criteria."""
+
+import csv
+import math
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import numpy as np
+
+SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
+                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+TOOLS = os.path.join(SOURCE, "tools")
+DRIVER = os.path.join(TOOLS, "wetgran_study.py")
+sys.path.insert(0, TOOLS)
+
+import wetgran_ensemble as we  # noqa: E402
+
+LMP = os.environ.get("WETGRAN_LMP", "")
+HAVE_LMP = bool(LMP) and os.path.exists(LMP)
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+ENV.pop("LAMMPS_PLUGIN_PATH", None)
+
+COLUMNS = ["state", "branch", "P_star", "e", "z", "z_c", "z_d", "z_plus", "z_minus",
+           "equilibrium", "steps", "wall_s"]
+PROGRAM = [(1, "loading", 0.001), (2, "loading", 0.01), (3, "loading", 0.1),
+           (4, "loading", 1.0), (5, "unloading", 0.1), (6, "unloading", 0.001)]
+
+
+def write_member(folder, seed, rows, e_prepared):
+    d = os.path.join(folder, f"seed{seed}")
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "states.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(d, "prepare.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["state", "e"])
+        w.writerow([0, repr(e_prepared)])
+
+
+def synthetic(folder, seeds, offset=0.0, rng=None, noneq=()):
+    """Members with random states; (seed, state) in noneq are not in equilibrium."""
+    rng = rng or random.Random(7)
+    data = {}
+    for seed in seeds:
+        rows = []
+        for state, branch, p in PROGRAM:
+            zc = 3.8 + rng.uniform(-0.3, 0.3) + 0.2 * state
+            zd = 1.0 + rng.uniform(-0.2, 0.2)
+            zp = zc / 2 + rng.uniform(0, 0.2)
+            rows.append({"state": state, "branch": branch, "P_star": p,
+                         "e": 2.3 - 0.2 * math.log10(p / 0.001) + rng.gauss(0, 0.05) + offset,
+                         "z": zc + zd, "z_c": zc, "z_d": zd, "z_plus": zp, "z_minus": zc - zp,
+                         "equilibrium": 0 if (seed, state) in noneq else 1,
+                         "steps": rng.randint(1000, 5000), "wall_s": rng.uniform(1, 3)})
+        write_member(folder, seed, rows, 2.4 + offset)
+        data[seed] = rows
+    return data
+
+
+class Aggregate(unittest.TestCase):
+    def test_mean_sd_se_per_state(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            data = synthetic(tmp, [1, 2, 3, 5], noneq={(3, 2), (5, 2), (1, 4)})
+            rows = we.aggregate(tmp, figures=True)
+            self.assertEqual(len(rows), len(PROGRAM))
+            table = list(csv.DictReader(open(os.path.join(tmp, "ensemble.csv"))))
+            for k, (state, branch, p) in enumerate(PROGRAM):
+                r = table[k]
+                self.assertEqual((int(r["state"]), r["branch"], float(r["P_star"])),
+                                 (state, branch, p))
+                eq = [data[s][k] for s in data if data[s][k]["equilibrium"] == 1]
+                self.assertEqual(int(r["n"]), 4)
+                self.assertEqual(int(r["n_eq"]), len(eq))
+                for q in ("e", "z_c", "z_d", "z_plus", "steps"):
+                    x = np.array([m[q] for m in eq], dtype=float)
+                    self.assertAlmostEqual(float(r[f"{q}_mean"]), x.mean(), places=8)
+                    self.assertAlmostEqual(float(r[f"{q}_sd"]), x.std(ddof=1), places=8)
+                    self.assertAlmostEqual(float(r[f"{q}_se"]),
+                                           x.std(ddof=1) / np.sqrt(len(x)), places=8)
+            # state 2 has two members in equilibrium, state 4 three
+            self.assertEqual([int(r["n_eq"]) for r in table], [4, 2, 4, 3, 4, 4])
+            for name in ("ensemble-compression.png", "ensemble-coordination.png"):
+                self.assertGreater(os.path.getsize(os.path.join(tmp, "figures", name)), 10000)
+
+    def test_member_lambda_and_regime_i(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            data = synthetic(tmp, [1, 2, 3])
+            we.aggregate(tmp, fit=(0.004, 2.0), figures=False)
+            members = list(csv.DictReader(open(os.path.join(tmp, "members.csv"))))
+            for m in members:
+                rows = data[int(m["seed"])]
+                use = [r for r in rows if r["branch"] == "loading" and 0.004 <= r["P_star"] <= 2]
+                slope = np.polyfit(np.log([r["P_star"] for r in use]), [r["e"] for r in use], 1)[0]
+                self.assertAlmostEqual(float(m["lambda"]), -slope, places=8)
+                e0 = rows[0]["e"]
+                end = None
+                for r in rows[:4]:
+                    if r["e"] < e0 - we.REGIME_I_DROP:
+                        break
+                    end = r["P_star"]
+                self.assertEqual(float(m["P_star_regime_I_end"]), end)
+                self.assertEqual(int(m["steps"]), sum(r["steps"] for r in rows))
+            summary = open(os.path.join(tmp, "summary.md")).read()
+            lam = np.array([float(m["lambda"]) for m in members])
+            self.assertIn(f"{lam.mean():.4f} ± {lam.std(ddof=1) / np.sqrt(3):.4f}", summary)
+
+    def test_unfinished_member(self):
+        # a member that is still running contributes the states it has
+        with tempfile.TemporaryDirectory() as tmp:
+            data = synthetic(tmp, [1, 2, 3])
+            write_member(tmp, 4, data[1][:2], 2.4)
+            table = we.aggregate(tmp, figures=False)
+            self.assertEqual([r["n"] for r in table], [4, 4, 3, 3, 3, 3])
+
+    def test_bad_ensembles(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaisesRegex(we.EnsembleError, "no member"):
+                we.aggregate(tmp, figures=False)
+            data = synthetic(tmp, [1, 2])
+            rows = [dict(r) for r in data[2]]
+            rows[3]["P_star"] = 3.0
+            write_member(tmp, 2, rows, 2.4)
+            with self.assertRaisesRegex(we.EnsembleError, "not the same program"):
+                we.aggregate(tmp, figures=False)
+        with self.assertRaisesRegex(we.EnsembleError, "no such ensemble folder"):
+            we.members("/nonexistent/ensemble")
+
+
+class Compare(unittest.TestCase):
+    def test_paired_difference(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            da = synthetic(a, [1, 2, 3, 4], rng=random.Random(1))
+            db = synthetic(b, [2, 3, 4, 5], offset=0.05, rng=random.Random(2),
+                           noneq={(3, 1)})
+            rows, summary = we.compare(a, b, label_a="A", label_b="B")
+            table = list(csv.DictReader(open(os.path.join(b, "compare.csv"))))
+            self.assertEqual(len(table), len(PROGRAM))
+            for k, r in enumerate(table):
+                seeds = [s for s in (2, 3, 4) if not (s == 3 and k == 0)]
+                self.assertEqual(int(r["n_pairs"]), len(seeds))
+                for q in ("e", "z_c", "z_d"):
+                    d = np.array([db[s][k][q] - da[s][k][q] for s in seeds])
+                    self.assertAlmostEqual(float(r[f"d_{q}_mean"]), d.mean(), places=8)
+                    self.assertAlmostEqual(float(r[f"d_{q}_se"]),
+                                           d.std(ddof=1) / np.sqrt(len(d)), places=8)
+            # the ranges: states 1-2 Regime I, 3-4 collapse, 5-6 rest
+            self.assertEqual({k: v["states"] for k, v in summary.items()},
+                             {"I": 2, "collapse": 2, "rest": 2})
+            md = open(os.path.join(b, "compare.md")).read()
+            self.assertIn("B against A", md)
+            steps_a = sum(r["steps"] for s in (2, 3, 4) for r in da[s])
+            steps_b = sum(r["steps"] for s in (2, 3, 4) for r in db[s])
+            self.assertIn(f"{steps_b / steps_a:.3f}", md)
+
+    def test_no_common_seed(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            synthetic(a, [1, 2])
+            synthetic(b, [3, 4])
+            with self.assertRaisesRegex(we.EnsembleError, "no common seeds"):
+                we.compare(a, b)
+            cli = subprocess.run([sys.executable, os.path.join(TOOLS, "wetgran_ensemble.py"),
+                                  "compare", a, b], capture_output=True, text=True)
+            self.assertEqual(cli.returncode, 2)
+            self.assertIn("no common seeds", cli.stderr)
+
+
+class Seeds(unittest.TestCase):
+    def test_seed_lists(self):
+        import wetgran_study as ws
+        self.assertEqual(ws.parse_seeds("1-4"), [1, 2, 3, 4])
+        self.assertEqual(ws.parse_seeds("1,3,5-6"), [1, 3, 5, 6])
+        for bad in ("0-3", "3-1", "1,1", "a", ""):
+            with self.assertRaises(ws.StudyError):
+                ws.parse_seeds(bad)
+
+
+# 32 grains, P* = 1, 1.78 and back to 1 (3 stages)
+SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "1.7782794100389228", "--no-figures",
+         "--dumps", "none"]
+
+
+def run_driver(args, **kw):
+    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
+                          capture_output=True, text=True, **kw)
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class EnsembleRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.base = os.path.join(cls.tmp.name, "whole")
+        cls.done = run_driver(["F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out", cls.base]
+                              + SHORT)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def comparable(self, folder):
+        rows = list(csv.DictReader(open(os.path.join(folder, "ensemble.csv"))))
+        return [{k: v for k, v in r.items() if not k.startswith("wall_s")} for r in rows]
+
+    def test_ensemble_table(self):
+        self.assertEqual(self.done.returncode, 0, self.done.stdout + self.done.stderr)
+        self.assertIn("[seed 3] stage   3/3", self.done.stdout)
+        self.assertIn("3/3 specimens complete", self.done.stdout)
+        table = list(csv.DictReader(open(os.path.join(self.base, "ensemble.csv"))))
+        members = {s: list(csv.DictReader(open(os.path.join(self.base, f"seed{s}",
+                                                            "states.csv")))) for s in (1, 2, 3)}
+        self.assertEqual(len(table), 3)
+        # the specimens differ (other seeds), and the table is their aggregate
+        self.assertNotEqual(members[1][0]["e"], members[2][0]["e"])
+        for k, r in enumerate(table):
+            eq = [m[k] for m in members.values() if m[k]["equilibrium"] == "1"]
+            self.assertEqual(int(r["n_eq"]), len(eq))
+            e = np.array([float(m["e"]) for m in eq])
+            self.assertAlmostEqual(float(r["e_mean"]), e.mean(), places=8)
+            if len(e) > 1:
+                self.assertAlmostEqual(float(r["e_se"]), e.std(ddof=1) / np.sqrt(len(e)),
+                                       places=8)
+
+    def test_resume_after_kill(self):
+        self.assertEqual(self.done.returncode, 0)
+        out = os.path.join(self.tmp.name, "killed")
+        cmd = [sys.executable, DRIVER, "F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out",
+               out, "--lmp", LMP] + SHORT
+        proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+        marker = os.path.join(out, "seed1", "stages", "001.row.csv")
+        deadline = time.time() + 300
+        while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.02)
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        self.assertTrue(os.path.exists(marker))
+        self.assertFalse(os.path.exists(os.path.join(out, "seed3", "states.csv")) and
+                         os.path.exists(os.path.join(out, "seed3", "stages", "003.row.csv")))
+        again = run_driver(["F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out", out] + SHORT)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertIn("[seed 1] resuming", again.stdout)
+        self.assertEqual(self.comparable(out), self.comparable(self.base))
+        # other settings on the same ensemble folder are refused
+        other = run_driver(["F30V1Vm3", "--seeds", "1-3", "--out", out, "--mfac", "0.5"]
+                           + SHORT)
+        self.assertEqual(other.returncode, 2)
+        self.assertIn("other settings", other.stderr)
+        self.assertIn("mfac", other.stderr)
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Protocol(unittest.TestCase):
+    def test_soulie_for_polydisperse_samples(self):
+        # the pair coefficients of a prepared Po specimen, written back from its restart file
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "po")
+            done = run_driver(["PoV1Vm3", "--out", out, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            script = os.path.join(tmp, "in.coeff")
+            with open(script, "w") as f:
+                f.write(f"read_restart {os.path.join(out, 'stages', '000.restart')}\n"
+                        f"write_coeff {os.path.join(tmp, 'coeff')}\n")
+            subprocess.run([LMP, "-in", script, "-log", "none", "-screen", "none"], env=ENV,
+                           check=True, cwd=tmp)
+            coeff = open(os.path.join(tmp, "coeff")).read()
+            self.assertIn("capillary soulie", coeff)
+            self.assertNotIn("maugis", coeff)
+            # a monodisperse sample keeps Maugis
+            out = os.path.join(tmp, "mono")
+            done = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(script, "w") as f:
+                f.write(f"read_restart {os.path.join(out, 'stages', '000.restart')}\n"
+                        f"write_coeff {os.path.join(tmp, 'coeff2')}\n")
+            subprocess.run([LMP, "-in", script, "-log", "none", "-screen", "none"], env=ENV,
+                           check=True, cwd=tmp)
+            self.assertIn("capillary maugis", open(os.path.join(tmp, "coeff2")).read())
+
+    def test_undamped_stage_reaches_the_criteria(self):
+        # the thesis' protocol: no background damping (no fix viscous in the log), a cell of
+        # the grain mass, and every recorded state in equilibrium with the ratios of the
+        # four criteria below 1 (the total kinetic energy per grain)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "thesis")
+            done = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "2"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            rows = list(csv.DictReader(open(os.path.join(out, "states.csv"))))
+            prep = list(csv.DictReader(open(os.path.join(out, "prepare.csv"))))
+            for r in prep + rows:
+                self.assertEqual(r["equilibrium"], "1")
+                for q in ("eq_force", "eq_moment", "eq_kinetic"):
+                    self.assertLess(float(r[q]), 1.0)
+                self.assertEqual(r["E_factor"], "1")
+            self.assertLess(float(rows[0]["eq_stress"]), 1.0)
+            import re
+            for log in ("000.log", "001.log"):
+                text = open(os.path.join(out, "stages", log)).read()
+                self.assertIsNone(re.search(r"^\s*fix\s+\S+\s+all\s+viscous", text, re.M))
+                self.assertIn('if "0 > 0" then "fix visc all viscous', text)
+                self.assertIn("energy total", text)
+            # the cell mass is the total grain mass rho Phi V of the prepared specimen
+            stage = open(os.path.join(out, "stages", "001.log")).read()
+            mass = float(re.search(r"wetgran/cell iso v_ptarget mass (\S+)", stage).group(1))
+            grains = 2460 * float(prep[0]["Phi"]) * float(prep[0]["vol"])
+            self.assertAlmostEqual(mass / grains, 1.0, places=5)
+
+if __name__ == "__main__":
+    unittest.main()

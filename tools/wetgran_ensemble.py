@@ -1,0 +1,435 @@
+#!/usr/bin/python3
+"""Ensembles of specimens of one sample: per-state means with standard errors, and the
+comparison of two ensembles (the unit in which every protocol effect is stated).
+
+    wetgran_ensemble.py aggregate DIR [--fit lo,hi] [--no-figures]
+    wetgran_ensemble.py compare DIR_A DIR_B [--out DIR] [--label-a A --label-b B]
+
+An ensemble folder (made by ``wetgran_study.py SAMPLE --seeds 1-8``) holds one study folder
+per specimen, ``seed<k>/`` with its ``states.csv``. Members run the same program, so their
+k-th recorded states are the same prescribed state (state number, branch, P*); a member that
+is not finished contributes the states it has.
+
+**aggregate** writes into DIR:
+
+* ``ensemble.csv``: one row per recorded state: ``state, branch, P_star, n, n_eq``
+  (members that recorded it, and of them those in equilibrium), then for every quantity Q
+  of ``QUANTITIES`` ``Q_mean, Q_sd, Q_se`` over the members **in equilibrium** at that
+  state (a state that is not an equilibrium is not a result); sd is the sample standard
+  deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
+* ``members.csv``: per member: seed, states, states in equilibrium, steps, wall time, e of
+  the prepared specimen and at the first state, the collapse slope lambda (fit of e against
+  ln P* on the loading branch over --fit, default 0.04 <= P* <= 2) and the end of Regime I
+  (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below its value
+  at the first state);
+* ``summary.md``: the same as ensemble means with standard errors, and the table of e, z_c,
+  z_d per state;
+* ``figures/ensemble-compression.png`` (e against log P*: mean, band of one standard error
+  and one standard deviation, loading and unloading distinguished) and
+  ``figures/ensemble-coordination.png`` (z_c, z_d, z_+, z_-).
+
+**compare** pairs the members of A and B by seed (the same specimen when B was loaded with
+``--specimen A``, else the same seeds) and writes, per state present in both with both
+members in equilibrium: the mean over the pairs of Q_B - Q_A and its standard error
+sd/sqrt(n_pairs) (``compare.csv``), and ``compare.md``: per range of the cycle (Regime I:
+loading P* <= 0.01; collapse: loading 0.01 < P* <= 3.2; rest) the largest |mean difference|
+of e, z_c and z_d with its standard error, the number of states whose difference exceeds
+one and two standard errors, and the ratio of the steps. The pairing is a variance
+reduction only: for independent specimens it gives the standard error of the difference of
+the means.
+"""
+
+import argparse
+import csv
+import math
+import os
+import re
+import statistics
+import sys
+
+TOOLS = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, TOOLS)
+
+# quantities of the state table aggregated per state
+QUANTITIES = ("e", "Phi", "z", "z_c", "z_d", "z_plus", "z_minus", "z_zero", "K0",
+              "sigma1_star", "sigma_m_star", "bridged_fraction", "S_w", "mean_FN", "steps")
+# the quantities of the comparison tables and of summary.md
+MAIN = ("e", "z_c", "z_d")
+KEYS = ("state", "branch", "P_star")
+REGIME_I_DROP = 0.02        # end of Regime I: e has fallen by this much below its first value
+LAMBDA_RANGE = (0.04, 2.0)  # collapse fit range of P* (SCENES.md 4, natural log)
+MEMBER_RE = re.compile(r"^seed(\d+)$")
+
+
+class EnsembleError(Exception):
+    """An ensemble folder or table that cannot be aggregated or compared."""
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def members(folder):
+    """{seed: [state rows]} of the members of an ensemble folder that have a states.csv."""
+    if not os.path.isdir(folder):
+        raise EnsembleError(f"{folder}: no such ensemble folder")
+    out = {}
+    for name in sorted(os.listdir(folder)):
+        m = MEMBER_RE.match(name)
+        table = os.path.join(folder, name, "states.csv")
+        if m and os.path.exists(table):
+            out[int(m.group(1))] = read_rows(table)
+    if not out:
+        raise EnsembleError(f"{folder}: no member with a states.csv (seed<k>/states.csv)")
+    return out
+
+
+def number(row, column):
+    """float of a cell, None when the column is absent or the cell empty/not finite."""
+    cell = row.get(column, "")
+    if cell in ("", None):
+        return None
+    try:
+        v = float(cell)
+    except ValueError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def in_equilibrium(row):
+    return row.get("equilibrium", "1") in ("1", "1.0")
+
+
+def state_key(row):
+    return (int(float(row["state"])), row["branch"], float(row["P_star"]))
+
+
+def mean_sd_se(values):
+    """(mean, sd, se) with the sample standard deviation; None where undefined."""
+    n = len(values)
+    if n == 0:
+        return None, None, None
+    mean = statistics.fsum(values) / n
+    if n < 2:
+        return mean, None, None
+    sd = statistics.stdev(values)
+    return mean, sd, sd / math.sqrt(n)
+
+
+def aligned(runs):
+    """The state keys in program order (the longest member's), checking that members agree:
+    the k-th row of every member must be the same prescribed state."""
+    longest = max(runs.values(), key=len)
+    keys = [state_key(r) for r in longest]
+    for seed, rows in runs.items():
+        for k, row in enumerate(rows):
+            if state_key(row) != keys[k]:
+                raise EnsembleError(f"member seed{seed}: row {k + 1} is state {state_key(row)}, "
+                                    f"other members have {keys[k]} (not the same program)")
+    return keys, longest
+
+
+def aggregate_states(runs, quantities=QUANTITIES):
+    """Rows (dicts) of ensemble.csv from {seed: [state rows]}."""
+    keys, _ = aligned(runs)
+    out = []
+    for k, key in enumerate(keys):
+        rows = [r[k] for r in runs.values() if len(r) > k]
+        eq = [r for r in rows if in_equilibrium(r)]
+        row = {"state": key[0], "branch": key[1], "P_star": key[2], "n": len(rows),
+               "n_eq": len(eq)}
+        for q in quantities:
+            values = [v for v in (number(r, q) for r in eq) if v is not None]
+            row[f"{q}_mean"], row[f"{q}_sd"], row[f"{q}_se"] = mean_sd_se(values)
+        out.append(row)
+    return out
+
+
+def regime_i_end(rows, drop=REGIME_I_DROP):
+    """The largest loading P* before e first falls more than drop below e of the first
+    loading state; None when there is no loading state."""
+    loading = [r for r in rows if r["branch"] == "loading"]
+    if not loading:
+        return None
+    e0, end = float(loading[0]["e"]), None
+    for r in loading:
+        if float(r["e"]) < e0 - drop:
+            break
+        end = float(r["P_star"])
+    return end
+
+
+def collapse_slope(rows, lo, hi):
+    """lambda of e = e_ref - lambda ln P* (least squares) over the loading states with
+    lo <= P* <= hi; None with fewer than 2 states."""
+    pts = [(math.log(float(r["P_star"])), float(r["e"])) for r in rows
+           if r["branch"] == "loading" and lo <= float(r["P_star"]) <= hi]
+    if len(pts) < 2:
+        return None
+    mx = statistics.fsum(x for x, _ in pts) / len(pts)
+    my = statistics.fsum(y for _, y in pts) / len(pts)
+    sxy = statistics.fsum((x - mx) * (y - my) for x, y in pts)
+    sxx = statistics.fsum((x - mx) ** 2 for x, _ in pts)
+    return -sxy / sxx
+
+
+def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
+    prep = os.path.join(folder, f"seed{seed}", "prepare.csv")
+    e_prep = None
+    if os.path.exists(prep):
+        pr = read_rows(prep)
+        e_prep = number(pr[0], "e") if pr else None
+    steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
+    wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
+    return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
+            "steps": int(steps), "wall_s": wall, "e_prepared": e_prep,
+            "e_first": number(rows[0], "e") if rows else None,
+            "lambda": collapse_slope(rows, *fit), "P_star_regime_I_end": regime_i_end(rows)}
+
+
+def _cell(v):
+    if v is None:
+        return ""
+    if isinstance(v, float):
+        return repr(v)
+    return str(v)
+
+
+def write_table(path, rows):
+    if not rows:
+        return
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(list(rows[0]))
+        for r in rows:
+            w.writerow([_cell(v) for v in r.values()])
+    os.replace(tmp, path)
+
+
+def _pm(mean, se, digits=4):
+    if mean is None:
+        return "-"
+    if se is None:
+        return f"{mean:.{digits}f}"
+    return f"{mean:.{digits}f} ± {se:.{digits}f}"
+
+
+def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
+    """ensemble.csv, members.csv, summary.md (and figures) of an ensemble folder; returns
+    the aggregated rows."""
+    runs = members(folder)
+    rows = aggregate_states(runs)
+    write_table(os.path.join(folder, "ensemble.csv"), rows)
+    per = [member_summary(folder, seed, r, fit) for seed, r in runs.items()]
+    write_table(os.path.join(folder, "members.csv"), per)
+    lines = [f"# Ensemble {os.path.basename(os.path.abspath(folder))}", "",
+             f"{len(runs)} specimens (seeds {', '.join(map(str, sorted(runs)))}); means over "
+             "the specimens in equilibrium at each state ± one standard error "
+             "(sd/sqrt(n_eq)).", ""]
+    for label, key in (("e of the prepared specimen", "e_prepared"),
+                       ("e at the first state", "e_first"),
+                       (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
+                       (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first state)",
+                        "P_star_regime_I_end"),
+                       ("steps per specimen", "steps"), ("wall time per specimen (s)", "wall_s")):
+        values = [p[key] for p in per if p[key] is not None]
+        m, _, se = mean_sd_se(values)
+        lines.append(f"- {label}: {_pm(m, se)} ({len(values)} specimens)")
+    lines += ["", "| state | branch | P* | n_eq/n | e | z_c | z_d | z_+ | z_- |",
+              "|--:|---|--:|--:|--:|--:|--:|--:|--:|"]
+    for r in rows:
+        cells = [_pm(r[f"{q}_mean"], r[f"{q}_se"], 3 if q != "e" else 4)
+                 for q in ("e", "z_c", "z_d", "z_plus", "z_minus")]
+        lines.append(f"| {r['state']} | {r['branch']} | {r['P_star']:.4g} | "
+                     f"{r['n_eq']}/{r['n']} | " + " | ".join(cells) + " |")
+    with open(os.path.join(folder, "summary.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    if figures:
+        plot_ensemble(rows, os.path.join(folder, "figures"), title=os.path.basename(
+            os.path.abspath(folder)))
+    return rows
+
+
+def compare_states(runs_a, runs_b, quantities=MAIN + ("steps",)):
+    """Per state present in both ensembles: mean and standard error over the common seeds
+    (both members in equilibrium) of Q_B - Q_A."""
+    seeds = sorted(set(runs_a) & set(runs_b))
+    if not seeds:
+        raise EnsembleError(f"no common seeds: A has {sorted(runs_a)}, B has {sorted(runs_b)}")
+    keys_a, _ = aligned(runs_a)
+    keys_b, _ = aligned(runs_b)
+    out = []
+    for k, key in enumerate(keys_a[:len(keys_b)]):
+        if keys_b[k] != key:
+            raise EnsembleError(f"state {k + 1}: A has {key}, B has {keys_b[k]} "
+                                "(not the same program)")
+        pairs = [(runs_a[s][k], runs_b[s][k]) for s in seeds
+                 if len(runs_a[s]) > k and len(runs_b[s]) > k
+                 and in_equilibrium(runs_a[s][k]) and in_equilibrium(runs_b[s][k])]
+        row = {"state": key[0], "branch": key[1], "P_star": key[2], "n_pairs": len(pairs)}
+        for q in quantities:
+            diffs = [number(b, q) - number(a, q) for a, b in pairs
+                     if number(a, q) is not None and number(b, q) is not None]
+            m, _, se = mean_sd_se(diffs)
+            row[f"d_{q}_mean"], row[f"d_{q}_se"] = m, se
+        out.append(row)
+    return out, seeds
+
+
+def cycle_range(row):
+    """Regime I (loading P* <= 0.01), collapse (loading 0.01 < P* <= 3.2), rest."""
+    p, loading = float(row["P_star"]), row["branch"] == "loading"
+    if loading and p <= 0.0101:
+        return "I"
+    if loading and p <= 3.2:
+        return "collapse"
+    return "rest"
+
+
+def compare(folder_a, folder_b, out=None, label_a="A", label_b="B"):
+    """compare.csv and compare.md of B against A; returns (rows, summary dict per range)."""
+    runs_a, runs_b = members(folder_a), members(folder_b)
+    rows, seeds = compare_states(runs_a, runs_b)
+    out = out or folder_b
+    os.makedirs(out, exist_ok=True)
+    write_table(os.path.join(out, "compare.csv"), rows)
+    summary = {}
+    for r in rows:
+        s = summary.setdefault(cycle_range(r), {"states": 0})
+        s["states"] += 1
+        for q in MAIN:
+            m, se = r[f"d_{q}_mean"], r[f"d_{q}_se"]
+            if m is None:
+                continue
+            best = s.get(q)
+            if best is None or abs(m) > abs(best[0]):
+                s[q] = (m, se)
+            if se:
+                s[f"{q}_1se"] = s.get(f"{q}_1se", 0) + (abs(m) > se)
+                s[f"{q}_2se"] = s.get(f"{q}_2se", 0) + (abs(m) > 2 * se)
+    steps_a = [statistics.fsum(number(r, "steps") or 0 for r in runs_a[s]) for s in seeds]
+    steps_b = [statistics.fsum(number(r, "steps") or 0 for r in runs_b[s]) for s in seeds]
+    ratio = statistics.fsum(steps_b) / statistics.fsum(steps_a) if sum(steps_a) else None
+    lines = [f"# {label_b} against {label_a}", "",
+             f"A = {folder_a}", f"B = {folder_b}", "",
+             f"Paired by seed ({len(seeds)} specimens: {', '.join(map(str, seeds))}); per state "
+             "the mean over the pairs of B - A ± its standard error; per range the largest "
+             "|mean difference| and the count of states beyond one and two standard errors.",
+             "", "| range | states | " + " | ".join(
+                 f"{q}: largest mean diff | >1 se | >2 se" for q in MAIN) + " |",
+             "|---|--:|" + "--:|--:|--:|" * len(MAIN)]
+    for key in ("I", "collapse", "rest"):
+        if key not in summary:
+            continue
+        s = summary[key]
+        cells = []
+        for q in MAIN:
+            m, se = s.get(q, (None, None))
+            cells += [_pm(m, se), str(s.get(f"{q}_1se", 0)), str(s.get(f"{q}_2se", 0))]
+        lines.append(f"| {key} | {s['states']} | " + " | ".join(cells) + " |")
+    if ratio is not None:
+        lines += ["", f"steps B / A (sum over the common specimens): {ratio:.3f}"]
+    with open(os.path.join(out, "compare.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return rows, summary
+
+
+def plot_ensemble(rows, outdir, title=""):
+    """e against log P* and the coordination numbers: mean, band of one standard error
+    (dark) and one standard deviation (light), loading and unloading distinguished."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(outdir, exist_ok=True)
+    made = []
+
+    def series(branch, q):
+        pts = [(r["P_star"], r[f"{q}_mean"], r[f"{q}_sd"] or 0.0, r[f"{q}_se"] or 0.0)
+               for r in rows if r["branch"] == branch and r[f"{q}_mean"] is not None]
+        return [list(c) for c in zip(*pts)] if pts else None
+
+    styles = {"loading": ("-", "o"), "unloading": ("--", "s")}
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for branch, (ls, mk) in styles.items():
+        s = series(branch, "e")
+        if not s:
+            continue
+        p, m, sd, se = s
+        line, = ax.semilogx(p, m, ls, marker=mk, ms=3, label=f"{branch} (mean)")
+        c = line.get_color()
+        ax.fill_between(p, [a - b for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)],
+                        color=c, alpha=0.12, lw=0)
+        ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
+                        color=c, alpha=0.35, lw=0)
+    n = max((r["n_eq"] for r in rows), default=0)
+    ax.set_xlabel("P*")
+    ax.set_ylabel("e")
+    ax.set_title(f"{title}: mean of {n} specimens, ±1 se (dark), ±1 sd (light)", fontsize=9)
+    ax.legend()
+    fig.tight_layout()
+    path = os.path.join(outdir, "ensemble-compression.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    made.append(path)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for q, label in (("z_c", "z_c"), ("z_d", "z_d"), ("z_plus", "z_+"), ("z_minus", "z_-")):
+        for branch, (ls, mk) in styles.items():
+            s = series(branch, q)
+            if not s:
+                continue
+            p, m, _, se = s
+            line, = ax.semilogx(p, m, ls, marker=mk, ms=2,
+                                label=f"{label} {branch}" if branch == "loading" else None)
+            ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
+                            color=line.get_color(), alpha=0.3, lw=0)
+    ax.set_xlabel("P*")
+    ax.set_ylabel("coordination")
+    ax.set_title(f"{title}: mean ± 1 se (dashed: unloading)", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(outdir, "ensemble-coordination.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    made.append(path)
+    return made
+
+
+def _fit(text):
+    lo, _, hi = text.partition(",")
+    return float(lo), float(hi)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="wetgran_ensemble.py", description=__doc__.split("\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__.split("\n", 2)[2])
+    sub = ap.add_subparsers(dest="command", required=True)
+    a = sub.add_parser("aggregate", help="ensemble.csv, members.csv, summary.md, figures")
+    a.add_argument("folder")
+    a.add_argument("--fit", type=_fit, default=LAMBDA_RANGE, help="lambda range lo,hi")
+    a.add_argument("--no-figures", action="store_true")
+    c = sub.add_parser("compare", help="B against A, paired by seed")
+    c.add_argument("a")
+    c.add_argument("b")
+    c.add_argument("--out", help="folder of compare.csv/md (default B)")
+    c.add_argument("--label-a", default="A")
+    c.add_argument("--label-b", default="B")
+    args = ap.parse_args(argv)
+    try:
+        if args.command == "aggregate":
+            aggregate(args.folder, args.fit, not args.no_figures)
+            print(open(os.path.join(args.folder, "summary.md")).read())
+        else:
+            compare(args.a, args.b, args.out, args.label_a, args.label_b)
+            print(open(os.path.join(args.out or args.b, "compare.md")).read())
+    except EnsembleError as err:
+        print(f"wetgran_ensemble.py: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
