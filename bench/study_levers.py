@@ -42,12 +42,12 @@ DRIVER = os.path.join(SOURCE, "tools", "wetgran_study.py")
 SAMPLE = "F30V1Vm3"
 
 # the settings of tools/wetgran_study.py before the levers, written out in full
-OLD = ["--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "0",
+OLD = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "0",
        "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
 # --preset publication (the reference) and --preset quick, written out in full
-PUBLICATION = ["--soft", "1", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
+PUBLICATION = ["--preset", "damped", "--soft", "1", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
                "--dtoverlap", "1e-5", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
-QUICK = ["--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
+QUICK = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
          "--dtoverlap", "1e-4", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
 
 

@@ -18,7 +18,8 @@ is not finished contributes the states it has.
   state (a state that is not an equilibrium is not a result); sd is the sample standard
   deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
 * ``members.csv``: per member: seed, states, states in equilibrium, steps, wall time, e of
-  the prepared specimen and at the first state, the collapse slope lambda (fit of e against
+  the prepared specimen and at the first state and their difference (the loss of the first
+  pressure step), the collapse slope lambda (fit of e against
   ln P* on the loading branch over --fit, default 0.04 <= P* <= 2) and the end of Regime I
   (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below its value
   at the first state);
@@ -182,9 +183,10 @@ def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
         e_prep = number(pr[0], "e") if pr else None
     steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
+    e_first = number(rows[0], "e") if rows else None
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
-            "steps": int(steps), "wall_s": wall, "e_prepared": e_prep,
-            "e_first": number(rows[0], "e") if rows else None,
+            "steps": int(steps), "wall_s": wall, "e_prepared": e_prep, "e_first": e_first,
+            "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
             "lambda": collapse_slope(rows, *fit), "P_star_regime_I_end": regime_i_end(rows)}
 
 
@@ -230,6 +232,7 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
              "(sd/sqrt(n_eq)).", ""]
     for label, key in (("e of the prepared specimen", "e_prepared"),
                        ("e at the first state", "e_first"),
+                       ("loss of e at the first state (prepared - first)", "first_step_loss"),
                        (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
                        (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first state)",
                         "P_star_regime_I_end"),

@@ -33,13 +33,16 @@ unload-reload loop from P down to Q (default P/100) and back to P on the way up;
 --dry-at P removes the capillary forces at P on the way up and then unloads (dry) to
 --pmin. Protocol (--preset, doc/results.md): "thesis" (the default) is the thesis' protocol
 (SCENES.md 1.5): the physical stiffness from the aggregation on, only the contact damping
-(--tvisc 0), a cell of the total grain mass (--mfac 1), criterion 4 on the total kinetic
-energy per grain (--energy total). "damped" prepares at E/100 (--prep-soft 0.01; the first
-stage raises the stiffness in steps, in.stage), adds background damping (--tvisc 1e-3) and
-uses a light cell (--mfac 0.03) and the translational kinetic energy; "quick" is damped with
-E (or K_N) times 0.01 while the largest P* so far is at most --pswitch (32).
-Polydisperse samples use the Soulie capillary law (the thesis, 3.2.2.3; --var law=maugis
-for the other).
+while the contact network still changes (undamped windows of --quench steps), a cell of
+the total grain mass (--mfac 1), criterion 4 on the total kinetic energy per grain
+(--energy total); background damping (--tvisc) only quenches, once the network no longer
+rearranges, the elastic vibrations that the contact damping cannot reach (without it no
+state reaches the kinetic criterion: doc/results.md). "damped" prepares at E/100
+(--prep-soft 0.01; the first stage raises the stiffness in steps, in.stage), adds the
+background damping from the start (--quench 0) and uses a light cell (--mfac 0.03) and the
+translational kinetic energy; "quick" is damped with E (or K_N) times 0.01 while the
+largest P* so far is at most --pswitch (32). Polydisperse samples use the Soulie capillary
+law (the thesis, 3.2.2.3; --var law=maugis for the other).
 The time step is 0.25 (--dtfrac) of the critical step of the stiffest contact present, reset
 every 100 steps (--dtauto, fix wetgran/timestep); --dtauto 0 fixes it per stage at the
 critical step of the overlap --dtoverlap.
@@ -270,22 +273,24 @@ def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
 # --preset: the protocol settings per use (doc/results.md, doc/benchmarks.md); explicit
 # options override them
 PRESETS = {
-    # the thesis' protocol (SCENES.md 1.5): the physical stiffness from the aggregation on,
-    # only the contact damping (no background damping), a cell of the total grain mass,
-    # criterion 4 on the total (translational + rotational) kinetic energy per grain;
-    # dt = 0.25 of the critical step of the stiffest contact present
+    # the thesis' protocol (SCENES.md 1.5) as far as it reaches equilibrium: the physical
+    # stiffness from the aggregation on, only the contact damping while the contact network
+    # still changes (undamped windows of 100000 steps), then background damping to quench
+    # the vibrations the contact damping cannot reach (doc/results.md), a cell of the total
+    # grain mass, criterion 4 on the total (translational + rotational) kinetic energy per
+    # grain; dt = 0.25 of the critical step of the stiffest contact present
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-               "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 0.0, "mfac": 1.0,
-               "energy": "total"},
+               "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
+               "mfac": 1.0, "energy": "total"},
     # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
     # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
     "damped": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-               "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "mfac": 0.03,
-               "energy": "translational"},
+               "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
+               "mfac": 0.03, "energy": "translational"},
     # damped, and E/100 up to P* = 32
     "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-              "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "mfac": 0.03,
-              "energy": "translational"},
+              "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
+              "mfac": 0.03, "energy": "translational"},
 }
 DEFAULT_PRESET = "thesis"
 
@@ -404,7 +409,7 @@ class Study:
                 "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "kappa": a.kappa,
                 "prep_soft": a.prep_soft,
                 "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
-                "tvisc": a.tvisc, "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
+                "tvisc": a.tvisc, "tspin": a.tspin, "quench": a.quench, "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
                 "vars": dict(sorted(a.var.items())),
@@ -502,7 +507,8 @@ class Study:
         log = self.path(n, "log")
         variables = self.lammps_vars()
         variables.update({"efac": f"{self.efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
-                          "tvisc": f"{a.tvisc:g}", "check": str(a.check), "energy": a.energy,
+                          "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
+                          "energy": a.energy, "quench": str(a.quench),
                           "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
                           "restart": names["restart"], "row": names["row"],
                           "scales": scales_tmp, "dumps": "1" if self.dump_state(None) else "0",
@@ -585,7 +591,8 @@ class Study:
             "dry": str(s["dry"]), "F0": sc["F0"], "punit": sc["P_unit"],
             "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
             "dtauto": str(a.dtauto), "dtcheck": f"{a.dtoverlap:g}",
-            "tvisc": f"{a.tvisc:g}", "check": str(a.check), "tinertial": f"{a.tinertial:g}",
+            "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
+            "tinertial": f"{a.tinertial:g}", "quench": str(a.quench),
             "energy": a.energy,
             "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
             "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
@@ -906,7 +913,16 @@ def parser():
                          "fix wetgran/timestep (thesis, damped 1e-5; quick 1e-4)")
     ap.add_argument("--tvisc", type=float,
                     help="background damping time (s) of fix viscous in the aggregation's "
-                         "last phase and in every stage (thesis 0 = none; damped, quick 1e-3)")
+                         "last phase and in every stage (1e-3; with --quench only once the "
+                         "contact network no longer changes; 0: none)")
+    ap.add_argument("--tspin", type=float,
+                    help="background damping time (s) of the spins (fix viscous/sphere; "
+                         "default: that of --tvisc's preset value or --tvisc; 0: none)")
+    ap.add_argument("--quench", type=int,
+                    help="steps of the undamped windows (thesis 100000): the aggregation and "
+                         "each stage run undamped while the contact network still changes, "
+                         "and the background damping then only quenches the vibrations; 0: "
+                         "damped from the start (damped, quick)")
     ap.add_argument("--mfac", type=float,
                     help="cell mass / total grain mass (thesis 1; damped, quick 0.03)")
     ap.add_argument("--energy", choices=("total", "translational"),
@@ -916,8 +932,8 @@ def parser():
     ap.add_argument("--tinertial", type=float, default=0.0,
                     help="creep criterion of compute wetgran/equilibrium (inertial; 0: off)")
     ap.add_argument("--max-steps", type=int, default=2000000, help="step limit per stage (2000000)")
-    ap.add_argument("--prep-max-steps", type=int, default=2000000,
-                    help="step limit of each preparation phase (2000000)")
+    ap.add_argument("--prep-max-steps", type=int, default=5000000,
+                    help="step limit of each preparation phase (5000000)")
     ap.add_argument("--check", type=int, default=100, help="steps between equilibrium checks (100)")
     ap.add_argument("--seed", type=int, default=1, help="specimen seed: diameters, velocities (1)")
     ap.add_argument("--seeds", help="an ensemble: one specimen per seed ('1-8', '1,3,5'), each "
@@ -964,6 +980,8 @@ def main(argv=None):
         for key, value in PRESETS[args.preset].items():
             if getattr(args, key) is None:
                 setattr(args, key, value)
+        if args.tspin is None:
+            args.tspin = args.tvisc
         args.var = dict(args.var)
         seeds = parse_seeds(args.seeds) if args.seeds else None
         kind = "ensemble" if seeds else "study"

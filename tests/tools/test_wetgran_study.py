@@ -380,10 +380,12 @@ class ShortStudy(unittest.TestCase):
         cls.dry = os.path.join(cls.tmp.name, "dry")
         cls.done_dry = run_driver(["F30V1Vm3", "--out", cls.dry, "--dry-at",
                                    "3.1622776601683795"] + SHORT)
-        # oedometric: P* = 1, 1.78, 1 (the first stage runs at I <= 1e-3: ~1e6 steps)
+        # oedometric: P* = 1, 1.78, 1, with --preset quick: the first stage compacts from
+        # e = 2.33 to about 1.2 at I <= 1e-3, ~3e5 steps at E/100 (the physical stiffness
+        # needs ten times more: its time step is ten times smaller)
         cls.oedo = os.path.join(cls.tmp.name, "oedo")
-        cls.done_oedo = run_driver(["F30OV1Vm3", "--out", cls.oedo] + SHORT[:4] +
-                                   ["--pmax", "1.7782794100389228"])
+        cls.done_oedo = run_driver(["F30OV1Vm3", "--out", cls.oedo, "--preset", "quick"] +
+                                   SHORT[:4] + ["--pmax", "1.7782794100389228"])
 
     @classmethod
     def tearDownClass(cls):
@@ -399,7 +401,7 @@ class ShortStudy(unittest.TestCase):
         self.assertEqual([r["branch"] for r in rows], ["loading"] * 3 + ["unloading"] * 2)
         np.testing.assert_allclose([float(r["P_star"]) for r in rows],
                                    [1, 10 ** 0.25, 10 ** 0.5, 10 ** 0.25, 1], rtol=1e-9)
-        # --preset publication (the default): the physical stiffness at every stage
+        # --preset thesis (the default): the physical stiffness at every stage
         self.assertTrue(all(r["E_factor"] == "1" for r in rows))
         e = [float(r["e"]) for r in rows]
         self.assertLess(e[2], e[0])
