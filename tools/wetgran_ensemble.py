@@ -213,6 +213,8 @@ def write_table(path, rows):
 def _pm(mean, se, digits=4):
     if mean is None:
         return "-"
+    if abs(mean) >= 100:       # steps, seconds: no decimals
+        digits = 0
     if se is None:
         return f"{mean:.{digits}f}"
     return f"{mean:.{digits}f} ± {se:.{digits}f}"

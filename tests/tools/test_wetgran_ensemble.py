@@ -6,9 +6,9 @@ per-specimen tables; lambda and the end of Regime I of a member against a fit do
 bad ensembles. With WETGRAN_LMP (build/lmp): an ensemble of 3 short 32-grain specimens
 (2 at a time) whose ensemble.csv equals the aggregation of its members' tables, resumed
 after a kill with the same table as an uninterrupted run; the Soulie law selected for a
-polydisperse sample (the pair coefficients of its prepared specimen, read back from the
-restart file); a stage of the thesis' protocol (no background damping) that reaches the
-four criteria."""
+polydisperse sample (the pair coefficients of its preparation and first stage, the
+echoed pair_coeff lines); a stage with no background damping at all that reaches the four
+criteria on the contact damping alone."""
 
 import csv
 import math
@@ -271,39 +271,51 @@ class EnsembleRun(unittest.TestCase):
 
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
 class Protocol(unittest.TestCase):
+    def coefficients(self, out):
+        """The pair_coeff lines LAMMPS executed in the preparation and in stage 1 (after
+        variable substitution, as echoed in their logs)."""
+        lines = []
+        for log in ("000.log", "001.log"):
+            with open(os.path.join(out, "stages", log)) as f:
+                lines += [l for l in f if l.startswith("pair_coeff") and "capillary" in l
+                          and "$" not in l]
+        return lines
+
     def test_soulie_for_polydisperse_samples(self):
-        # the pair coefficients of a prepared Po specimen, written back from its restart file
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "po")
-            done = run_driver(["PoV1Vm3", "--out", out, "--stop-after", "1"] + SHORT)
+            done = run_driver(["PoV1Vm3", "--out", out, "--stop-after", "2"] + SHORT)
             self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-            script = os.path.join(tmp, "in.coeff")
-            with open(script, "w") as f:
-                f.write(f"read_restart {os.path.join(out, 'stages', '000.restart')}\n"
-                        f"write_coeff {os.path.join(tmp, 'coeff')}\n")
-            subprocess.run([LMP, "-in", script, "-log", "none", "-screen", "none"], env=ENV,
-                           check=True, cwd=tmp)
-            coeff = open(os.path.join(tmp, "coeff")).read()
-            self.assertIn("capillary soulie", coeff)
-            self.assertNotIn("maugis", coeff)
+            lines = self.coefficients(out)
+            self.assertGreater(len(lines), 1)
+            for line in lines:
+                self.assertIn("capillary soulie", line)
+                self.assertIn("scaled", line)
             # a monodisperse sample keeps Maugis
             out = os.path.join(tmp, "mono")
-            done = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "1"] + SHORT)
+            done = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "2"] + SHORT)
             self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-            with open(script, "w") as f:
-                f.write(f"read_restart {os.path.join(out, 'stages', '000.restart')}\n"
-                        f"write_coeff {os.path.join(tmp, 'coeff2')}\n")
-            subprocess.run([LMP, "-in", script, "-log", "none", "-screen", "none"], env=ENV,
-                           check=True, cwd=tmp)
-            self.assertIn("capillary maugis", open(os.path.join(tmp, "coeff2")).read())
+            for line in self.coefficients(out):
+                self.assertIn("capillary maugis", line)
+            # and --var law=maugis overrides the choice for a polydisperse sample
+            out = os.path.join(tmp, "po-maugis")
+            done = run_driver(["PoV1Vm3", "--out", out, "--stop-after", "1", "--var",
+                               "law=maugis"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(os.path.join(out, "stages", "000.log")) as f:
+                self.assertIn("capillary maugis", f.read())
 
     def test_undamped_stage_reaches_the_criteria(self):
-        # the thesis' protocol: no background damping (no fix viscous in the log), a cell of
-        # the grain mass, and every recorded state in equilibrium with the ratios of the
-        # four criteria below 1 (the total kinetic energy per grain)
+        # a specimen of the thesis' protocol, loaded by a stage with no background damping
+        # at all (--tvisc 0): the stage reaches the four criteria (total kinetic energy
+        # per grain) on the contact damping alone; the cell mass is the grain mass
+        import re
         with tempfile.TemporaryDirectory() as tmp:
-            out = os.path.join(tmp, "thesis")
-            done = run_driver(["F30V1Vm3", "--out", out, "--stop-after", "2"] + SHORT)
+            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "undamped")
+            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--tvisc", "0",
+                               "--stop-after", "2"] + SHORT)
             self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
             rows = list(csv.DictReader(open(os.path.join(out, "states.csv"))))
             prep = list(csv.DictReader(open(os.path.join(out, "prepare.csv"))))
@@ -313,15 +325,11 @@ class Protocol(unittest.TestCase):
                     self.assertLess(float(r[q]), 1.0)
                 self.assertEqual(r["E_factor"], "1")
             self.assertLess(float(rows[0]["eq_stress"]), 1.0)
-            import re
-            for log in ("000.log", "001.log"):
-                text = open(os.path.join(out, "stages", log)).read()
-                self.assertIsNone(re.search(r"^\s*fix\s+\S+\s+all\s+viscous", text, re.M))
-                self.assertIn('if "0 > 0" then "fix visc all viscous', text)
-                self.assertIn("energy total", text)
-            # the cell mass is the total grain mass rho Phi V of the prepared specimen
             stage = open(os.path.join(out, "stages", "001.log")).read()
-            mass = float(re.search(r"wetgran/cell iso v_ptarget mass (\S+)", stage).group(1))
+            self.assertIn("energy total", stage)
+            self.assertIsNone(re.search(r"^\s*fix\s+\S+\s+all\s+viscous", stage, re.M))
+            # the cell mass is the total grain mass rho Phi V of the prepared specimen
+            mass = float(re.search(r"wetgran/cell iso v_ptarget mass ([0-9][0-9.eE+-]*)", stage).group(1))
             grains = 2460 * float(prep[0]["Phi"]) * float(prep[0]["vol"])
             self.assertAlmostEqual(mass / grains, 1.0, places=5)
 
