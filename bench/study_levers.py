@@ -15,10 +15,10 @@ The null test (the reference settings with the time step 4 % smaller) measures h
 two runs that should agree drift apart: the chaotic scatter of a path at this size. An error
 below it is no error that a setting could remove.
 
---ensemble SEEDS: for each seed a fresh specimen, loaded with --preset quick and, from the
-same specimen, with --preset publication; ensemble.md gives per range the mean over the
-specimens of e_quick - e_publication with its standard error (the bias of quick, which the
-scatter of single paths hides) and the scatter of e between specimens.
+--ensemble SEEDS: an ensemble of fresh specimens loaded with --preset quick and, from the
+same specimens, with the reference settings; compare.md (tools/wetgran_ensemble.py) gives
+per range the mean over the specimens of e_quick - e_reference with its standard error
+(the bias of quick, which the scatter of single paths hides).
 
 Configurations run --jobs at a time (one rank each unless --np): keep the machine otherwise
 idle when the wall times matter; the steps do not depend on the load. The driver resumes
@@ -44,7 +44,8 @@ SAMPLE = "F30V1Vm3"
 # the settings of tools/wetgran_study.py before the levers, written out in full
 OLD = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "0",
        "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
-# --preset publication (the reference) and --preset quick, written out in full
+# the reference (--preset damped: physical stiffness in the stages, background damping from
+# the start, light cell) and --preset quick, written out in full
 PUBLICATION = ["--preset", "damped", "--soft", "1", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
                "--dtoverlap", "1e-5", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
 QUICK = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
@@ -62,7 +63,7 @@ def with_option(options, key, value):
 CONFIGS = {
     "old_default": (OLD, "E/100 up to P* = 32 then physical, dt fixed per stage (0.25 of the "
                          "critical step at overlap 0.01 d): the driver's settings before"),
-    "reference": (PUBLICATION, "--preset publication: physical E at every stage, dt = 0.25 of "
+    "reference": (PUBLICATION, "--preset damped: physical E at every stage, dt = 0.25 of "
                                "the stiffest contact's critical step (fix wetgran/timestep "
                                "every 100 steps, floor 1e-5 d)"),
     "reference_null": (with_option(PUBLICATION, "--dtfrac", "0.24"),
@@ -218,55 +219,22 @@ def plot(results, args):
 
 
 def ensemble(args, seeds):
-    """quick against publication over specimens (seeds): the bias of quick per range, as the
-    mean over the seeds of the paired difference e_quick - e_publication with its standard
-    error, and the scatter between specimens (standard deviation of e_publication)."""
-    import statistics as st
-    runs = {}
-    for seed in seeds:
-        quick = os.path.join(args.out, f"seed{seed}_quick")
-        pub = os.path.join(args.out, f"seed{seed}_publication")
-        if not args.table_only:
-            run_driver(args, quick, QUICK + ["--seed", str(seed)])
-            run_driver(args, pub, PUBLICATION + ["--seed", str(seed), "--specimen", quick])
-        try:
-            rows = [list(csv.DictReader(open(os.path.join(d, "states.csv")))) for d in (quick, pub)]
-        except OSError:
-            continue
-        if len(rows[0]) == len(rows[1]):
-            runs[seed] = rows
-    if len(runs) < 2:
-        print("ensemble: fewer than 2 complete seeds")
-        return
-    n = len(runs)
-    first = next(iter(runs.values()))[1]
-    lines = [f"N = {4 * args.cells ** 3}, seeds {sorted(runs)}: e_quick - e_publication per "
-             "state, mean over the specimens and its standard error; sd(e_pub): scatter of "
-             "e between specimens", "",
-             "| range | states | largest abs(mean difference) | its standard error | largest "
-             "sd(e_pub) between specimens | steps quick / publication |",
-             "|---|--:|--:|--:|--:|--:|"]
-    ranges = {}
-    for k, state in enumerate(first):
-        if float(state["P_star"]) <= 0:
-            continue
-        diffs = [float(r[0][k]["e"]) - float(r[1][k]["e"]) for r in runs.values()]
-        pubs = [float(r[1][k]["e"]) for r in runs.values()]
-        mean, se = st.mean(diffs), st.stdev(diffs) / n ** 0.5
-        entry = ranges.setdefault(regime(state), {"states": 0, "mean": 0.0, "se": 0.0, "sd": 0.0})
-        entry["states"] += 1
-        if abs(mean) > abs(entry["mean"]):
-            entry["mean"], entry["se"] = mean, se
-        entry["sd"] = max(entry["sd"], st.stdev(pubs))
-    steps = [sum(int(x["steps"]) for x in r[0]) / sum(int(x["steps"]) for x in r[1])
-             for r in runs.values()]
-    for key in ("I", "collapse", "rest"):
-        e = ranges[key]
-        lines.append(f"| {key} | {e['states']} | {e['mean']:+.4f} | {e['se']:.4f} | "
-                     f"{e['sd']:.4f} | {st.mean(steps):.3f} |")
-    with open(os.path.join(args.out, "ensemble.md"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    """quick against the damped physical-stiffness reference over specimens (seeds): both as
+    ensembles of tools/wetgran_study.py --seeds (the reference loads the quick ensemble's
+    specimens, --specimen), compared per state by tools/wetgran_ensemble.py (mean over the
+    seeds of the paired difference with its standard error): the bias of quick, which the
+    scatter of single paths hides."""
+    sys.path.insert(0, os.path.join(SOURCE, "tools"))
+    import wetgran_ensemble as we
+    seed_list = ",".join(map(str, seeds))
+    quick = os.path.join(args.out, "ensemble_quick")
+    ref = os.path.join(args.out, "ensemble_reference")
+    if not args.table_only:
+        run_driver(args, quick, QUICK + ["--seeds", seed_list, "--jobs", str(args.jobs)])
+        run_driver(args, ref, PUBLICATION + ["--seeds", seed_list, "--jobs", str(args.jobs),
+                                             "--specimen", quick])
+    we.compare(ref, quick, args.out, label_a="reference", label_b="quick")
+    print(open(os.path.join(args.out, "compare.md")).read())
 
 
 def main():
@@ -279,8 +247,8 @@ def main():
     ap.add_argument("--only", help="comma-separated configuration names")
     ap.add_argument("--table-only", action="store_true")
     ap.add_argument("--ensemble", metavar="SEEDS",
-                    help="instead: quick against publication on the specimens of these seeds "
-                         "(e.g. 1,2,3,4,5), ensemble.md")
+                    help="instead: quick against the reference on the specimens of these seeds "
+                         "(e.g. 1,2,3,4,5), compare.md")
     args = ap.parse_args()
     args.out = os.path.abspath(args.out or os.path.join(HERE, f"study-levers-N{4 * args.cells ** 3}"))
     os.makedirs(args.out, exist_ok=True)

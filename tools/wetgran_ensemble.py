@@ -17,7 +17,8 @@ is not finished contributes the states it has.
   of ``QUANTITIES`` ``Q_mean, Q_sd, Q_se`` over the members **in equilibrium** at that
   state (a state that is not an equilibrium is not a result); sd is the sample standard
   deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
-* ``members.csv``: per member: seed, states, states in equilibrium, steps, wall time, e of
+* ``members.csv``: per member: seed, states, states in equilibrium, steps (stages and
+  preparation), wall time, e of
   the prepared specimen and at the first state and their difference (the loss of the first
   pressure step), the collapse slope lambda (fit of e against
   ln P* on the loading branch over --fit, default 0.04 <= P* <= 2) and the end of Regime I
@@ -177,15 +178,17 @@ def collapse_slope(rows, lo, hi):
 
 def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     prep = os.path.join(folder, f"seed{seed}", "prepare.csv")
-    e_prep = None
+    e_prep = prep_steps = None
     if os.path.exists(prep):
         pr = read_rows(prep)
         e_prep = number(pr[0], "e") if pr else None
+        prep_steps = number(pr[0], "steps") if pr else None
     steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
     e_first = number(rows[0], "e") if rows else None
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
-            "steps": int(steps), "wall_s": wall, "e_prepared": e_prep, "e_first": e_first,
+            "steps": int(steps), "preparation_steps": prep_steps, "wall_s": wall,
+            "e_prepared": e_prep, "e_first": e_first,
             "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
             "lambda": collapse_slope(rows, *fit), "P_star_regime_I_end": regime_i_end(rows)}
 
@@ -238,7 +241,9 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
                        (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
                        (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first state)",
                         "P_star_regime_I_end"),
-                       ("steps per specimen", "steps"), ("wall time per specimen (s)", "wall_s")):
+                       ("steps of the preparation", "preparation_steps"),
+                       ("steps of the stages", "steps"),
+                       ("wall time of the stages per specimen (s)", "wall_s")):
         values = [p[key] for p in per if p[key] is not None]
         m, _, se = mean_sd_se(values)
         lines.append(f"- {label}: {_pm(m, se)} ({len(values)} specimens)")
