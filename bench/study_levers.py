@@ -39,6 +39,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
 DRIVER = os.path.join(SOURCE, "tools", "wetgran_study.py")
+sys.path.insert(0, os.path.join(SOURCE, "tools"))
+
+import wetgran_ensemble as we  # noqa: E402
 SAMPLE = "F30V1Vm3"
 
 # the settings of tools/wetgran_study.py before the levers, written out in full
@@ -122,12 +125,8 @@ def states(name, args):
 
 
 def regime(row):
-    p, loading = float(row["P_star"]), row["branch"] == "loading"
-    if loading and p <= 0.0101:
-        return "I"
-    if loading and p <= 3.2:
-        return "collapse"
-    return "rest"
+    """Regime I, collapse or rest: the ranges of tools/wetgran_ensemble.py"""
+    return we.cycle_range(row)
 
 
 def compare(rows, ref):
@@ -224,8 +223,6 @@ def ensemble(args, seeds):
     specimens, --specimen), compared per state by tools/wetgran_ensemble.py (mean over the
     seeds of the paired difference with its standard error): the bias of quick, which the
     scatter of single paths hides."""
-    sys.path.insert(0, os.path.join(SOURCE, "tools"))
-    import wetgran_ensemble as we
     seed_list = ",".join(map(str, seeds))
     quick = os.path.join(args.out, "ensemble_quick")
     ref = os.path.join(args.out, "ensemble_reference")

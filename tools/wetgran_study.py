@@ -351,6 +351,22 @@ def _write_atomic(path, text):
     os.replace(tmp, path)
 
 
+def check_settings(manifest, mine, what):
+    """Records the settings in the manifest file, or checks them against the recorded ones:
+    StudyError listing every difference (a folder resumes only with the same command)."""
+    if not os.path.exists(manifest):
+        _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
+        return
+    with open(manifest) as f:
+        theirs = json.load(f)
+    diff = [k for k in sorted(set(mine) | set(theirs)) if mine.get(k) != theirs.get(k)]
+    if diff:
+        lines = "\n".join(f"  {k}: recorded {theirs.get(k)!r}, now {mine.get(k)!r}"
+                          for k in diff)
+        raise StudyError(f"{os.path.dirname(manifest)} holds {what} with other settings:\n"
+                         f"{lines}\ngive the same options to resume, another --out, or --fresh")
+
+
 def filter_pairs(src, dst):
     """Copies a dump local of the pairs, keeping the interacting ones (gap <= 0 or a
     bridge): the distant pairs without a bridge are the bulk of the pair list."""
@@ -431,19 +447,7 @@ class Study:
 
     def check_manifest(self):
         self.lock()
-        manifest = os.path.join(self.out, "study.json")
-        mine = self.settings()
-        if os.path.exists(manifest):
-            with open(manifest) as f:
-                theirs = json.load(f)
-            diff = [k for k in sorted(set(mine) | set(theirs)) if mine.get(k) != theirs.get(k)]
-            if diff:
-                lines = "\n".join(f"  {k}: recorded {theirs.get(k)!r}, now {mine.get(k)!r}"
-                                  for k in diff)
-                raise StudyError(f"{self.out} holds a study with other settings:\n{lines}\n"
-                                 "give the same options to resume, another --out, or --fresh")
-        else:
-            _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
+        check_settings(os.path.join(self.out, "study.json"), self.settings(), "a study")
         for stale in glob.glob(os.path.join(self.stages_dir, "*.tmp*")) + \
                 glob.glob(os.path.join(self.out, "*.tmp*")):
             os.remove(stale)
@@ -781,18 +785,7 @@ class Ensemble:
         mine = Study(self.member_args(self.seeds[0]), self.sample).settings()
         for key in ("seed", "specimen"):
             mine.pop(key)
-        manifest = os.path.join(self.out, "ensemble.json")
-        if os.path.exists(manifest):
-            with open(manifest) as f:
-                theirs = json.load(f)
-            diff = [k for k in sorted(set(mine) | set(theirs)) if mine.get(k) != theirs.get(k)]
-            if diff:
-                lines = "\n".join(f"  {k}: recorded {theirs.get(k)!r}, now {mine.get(k)!r}"
-                                  for k in diff)
-                raise StudyError(f"{self.out} holds an ensemble with other settings:\n{lines}\n"
-                                 "give the same options to resume, another --out, or --fresh")
-        else:
-            _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
+        check_settings(os.path.join(self.out, "ensemble.json"), mine, "an ensemble")
 
     def run_member(self, seed):
         if self.stopping:
