@@ -23,7 +23,9 @@ is not finished contributes the states it has.
   pressure step), the collapse slope lambda (fit of e against
   ln P* on the loading branch over --fit, default 0.04 <= P* <= 2) and the end of Regime I
   (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below its value
-  at the first state);
+  at the first state) and the start of Regime III (the loading P* from which the local
+  slope -de/d ln P*, after its largest value, first falls below ``REGIME_III_SLOPE``
+  lambda);
 * ``summary.md``: the same as ensemble means with standard errors, and the table of e, z_c,
   z_d per state;
 * ``figures/ensemble-compression.png`` (e against log P*: mean, band of one standard error
@@ -59,6 +61,7 @@ QUANTITIES = ("e", "Phi", "z", "z_c", "z_d", "z_plus", "z_minus", "z_zero", "K0"
 MAIN = ("e", "z_c", "z_d")
 KEYS = ("state", "branch", "P_star")
 REGIME_I_DROP = 0.02        # end of Regime I: e has fallen by this much below its first value
+REGIME_III_SLOPE = 0.25     # start of Regime III: local slope below this fraction of lambda
 LAMBDA_RANGE = (0.04, 2.0)  # collapse fit range of P* (SCENES.md 4, natural log)
 MEMBER_RE = re.compile(r"^seed(\d+)$")
 
@@ -162,6 +165,23 @@ def regime_i_end(rows, drop=REGIME_I_DROP):
     return end
 
 
+def regime_iii_start(rows, lam, fraction=REGIME_III_SLOPE):
+    """The loading P* from which the local slope -de/d ln P* (between consecutive loading
+    states), after its largest value, first falls below fraction x lambda: the end of the
+    collapse; None without lambda or when the slope never falls so low."""
+    loading = [r for r in rows if r["branch"] == "loading"]
+    if lam is None or len(loading) < 3:
+        return None
+    slopes = [-(float(b["e"]) - float(a["e"])) /
+              (math.log(float(b["P_star"])) - math.log(float(a["P_star"])))
+              for a, b in zip(loading, loading[1:])]
+    top = max(range(len(slopes)), key=lambda k: slopes[k])
+    for k in range(top, len(slopes)):
+        if slopes[k] < fraction * lam:
+            return float(loading[k]["P_star"])
+    return None
+
+
 def collapse_slope(rows, lo, hi):
     """lambda of e = e_ref - lambda ln P* (least squares) over the loading states with
     lo <= P* <= hi; None with fewer than 2 states."""
@@ -186,11 +206,13 @@ def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
     e_first = number(rows[0], "e") if rows else None
+    lam = collapse_slope(rows, *fit)
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
             "steps": int(steps), "preparation_steps": prep_steps, "wall_s": wall,
             "e_prepared": e_prep, "e_first": e_first,
             "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
-            "lambda": collapse_slope(rows, *fit), "P_star_regime_I_end": regime_i_end(rows)}
+            "lambda": lam, "P_star_regime_I_end": regime_i_end(rows),
+            "P_star_regime_III_start": regime_iii_start(rows, lam)}
 
 
 def _cell(v):
@@ -241,6 +263,8 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
                        (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
                        (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first state)",
                         "P_star_regime_I_end"),
+                       (f"start of Regime III (P*, local slope below {REGIME_III_SLOPE:g} "
+                        "lambda after the collapse)", "P_star_regime_III_start"),
                        ("steps of the preparation", "preparation_steps"),
                        ("steps of the stages", "steps"),
                        ("wall time of the stages per specimen (s)", "wall_s")):

@@ -118,10 +118,33 @@ class Aggregate(unittest.TestCase):
                         break
                     end = r["P_star"]
                 self.assertEqual(float(m["P_star_regime_I_end"]), end)
+                # the end of the collapse: slopes between the loading states 1-4 here
+                load = rows[:4]
+                slopes = [-(b["e"] - a["e"]) / math.log(b["P_star"] / a["P_star"])
+                          for a, b in zip(load, load[1:])]
+                k = int(np.argmax(slopes))
+                below = [j for j in range(k, 3) if slopes[j] < 0.25 * -slope]
+                expect = load[below[0]]["P_star"] if below else None
+                got = m["P_star_regime_III_start"]
+                self.assertEqual(float(got) if got else None, expect)
                 self.assertEqual(int(m["steps"]), sum(r["steps"] for r in rows))
             summary = open(os.path.join(tmp, "summary.md")).read()
             lam = np.array([float(m["lambda"]) for m in members])
             self.assertIn(f"{lam.mean():.4f} ± {lam.std(ddof=1) / np.sqrt(3):.4f}", summary)
+
+    def test_regime_boundaries_of_a_known_curve(self):
+        # e = 2.30, 2.29, 1.60, 0.95, 0.90, 0.89 at P* = 1e-3 ... 100: Regime I ends at 0.01
+        # (1.60 < 2.30 - 0.02); lambda over [0.04, 2] = (1.60 - 0.95)/ln 10 = 0.2823; the
+        # local slopes 0.0043, 0.2997, 0.2823, 0.0217, 0.0043: after the largest, the first
+        # one below lambda/4 = 0.0706 starts at P* = 1
+        rows = [{"state": k + 1, "branch": "loading", "P_star": p, "e": e}
+                for k, (p, e) in enumerate(zip([1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0],
+                                               [2.30, 2.29, 1.60, 0.95, 0.90, 0.89]))]
+        self.assertEqual(we.regime_i_end(rows), 0.01)
+        lam = we.collapse_slope(rows, 0.04, 2.0)
+        self.assertAlmostEqual(lam, 0.65 / math.log(10), places=12)
+        self.assertEqual(we.regime_iii_start(rows, lam), 1.0)
+        self.assertIsNone(we.regime_iii_start(rows[:3], lam))
 
     def test_unfinished_member(self):
         # a member that is still running contributes the states it has
