@@ -38,7 +38,8 @@ members in equilibrium: the mean over the pairs of Q_B - Q_A and its standard er
 sd/sqrt(n_pairs) (``compare.csv``), and ``compare.md``: per range of the cycle (Regime I:
 loading P* <= 0.01; collapse: loading 0.01 < P* <= 3.2; rest) the largest |mean difference|
 of e, z_c and z_d with its standard error, the number of states whose difference exceeds
-one and two standard errors, and the ratio of the steps. The pairing is a variance
+one and two standard errors, and the ratio of the steps; ``compare-e.png``: both
+ensembles' mean e against log P* with bands of one standard error. The pairing is a variance
 reduction only: for independent specimens it gives the standard error of the difference of
 the means.
 """
@@ -322,8 +323,9 @@ def cycle_range(row):
     return "rest"
 
 
-def compare(folder_a, folder_b, out=None, label_a="A", label_b="B"):
-    """compare.csv and compare.md of B against A; returns (rows, summary dict per range)."""
+def compare(folder_a, folder_b, out=None, label_a="A", label_b="B", figures=True):
+    """compare.csv, compare.md and compare-e.png of B against A; returns (rows, summary
+    dict per range)."""
     runs_a, runs_b = members(folder_a), members(folder_b)
     rows, seeds = compare_states(runs_a, runs_b)
     out = out or folder_b
@@ -367,7 +369,41 @@ def compare(folder_a, folder_b, out=None, label_a="A", label_b="B"):
         lines += ["", f"steps B / A (sum over the common specimens): {ratio:.3f}"]
     with open(os.path.join(out, "compare.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
+    if figures:
+        plot_compare({label_a: aggregate_states({s: runs_a[s] for s in seeds}),
+                      label_b: aggregate_states({s: runs_b[s] for s in seeds})},
+                     os.path.join(out, "compare-e.png"))
     return rows, summary
+
+
+def plot_compare(ensembles, path):
+    """e against log P* of several ensembles: means with a band of one standard error."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for label, rows in ensembles.items():
+        color = None
+        for branch, ls in (("loading", "-"), ("unloading", "--")):
+            pts = [(r["P_star"], r["e_mean"], r["e_se"] or 0.0) for r in rows
+                   if r["branch"] == branch and r["e_mean"] is not None]
+            if not pts:
+                continue
+            p, m, se = (list(c) for c in zip(*pts))
+            line, = ax.semilogx(p, m, ls, color=color, marker="o", ms=2,
+                                label=label if branch == "loading" else None)
+            color = line.get_color()
+            ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
+                            color=color, alpha=0.3, lw=0)
+    n = max((r["n_eq"] for rows in ensembles.values() for r in rows), default=0)
+    ax.set_xlabel("P*")
+    ax.set_ylabel("e")
+    ax.set_title(f"mean of {n} specimens each, ±1 se (dashed: unloading)", fontsize=9)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def plot_ensemble(rows, outdir, title=""):
@@ -410,15 +446,17 @@ def plot_ensemble(rows, outdir, title=""):
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for q, label in (("z_c", "z_c"), ("z_d", "z_d"), ("z_plus", "z_+"), ("z_minus", "z_-")):
+        color = None
         for branch, (ls, mk) in styles.items():
             s = series(branch, q)
             if not s:
                 continue
             p, m, _, se = s
-            line, = ax.semilogx(p, m, ls, marker=mk, ms=2,
-                                label=f"{label} {branch}" if branch == "loading" else None)
+            line, = ax.semilogx(p, m, ls, marker=mk, ms=2, color=color,
+                                label=label if branch == "loading" else None)
+            color = line.get_color()
             ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
-                            color=line.get_color(), alpha=0.3, lw=0)
+                            color=color, alpha=0.3, lw=0)
     ax.set_xlabel("P*")
     ax.set_ylabel("coordination")
     ax.set_title(f"{title}: mean ± 1 se (dashed: unloading)", fontsize=9)

@@ -189,6 +189,7 @@ class Compare(unittest.TestCase):
             # the ranges: states 1-2 Regime I, 3-4 collapse, 5-6 rest
             self.assertEqual({k: v["states"] for k, v in summary.items()},
                              {"I": 2, "collapse": 2, "rest": 2})
+            self.assertGreater(os.path.getsize(os.path.join(b, "compare-e.png")), 10000)
             md = open(os.path.join(b, "compare.md")).read()
             self.assertIn("B against A", md)
             steps_a = sum(r["steps"] for s in (2, 3, 4) for r in da[s])
