@@ -822,11 +822,18 @@ class Ensemble:
         failed = [(s, why) for s, why in results if why]
         for seed, why in failed:
             print(f"[seed {seed}] did not complete: {why}", file=sys.stderr, flush=True)
+        if not any(os.path.exists(os.path.join(self.out, f"seed{s}", "states.csv"))
+                   for s in self.seeds):
+            print("ensemble: no member has a recorded state yet; nothing to aggregate",
+                  flush=True)
+            return 1 if failed else 0
         try:
             we.aggregate(self.out, a.fit or we.LAMBDA_RANGE, figures=not a.no_figures)
         except we.EnsembleError as err:
             raise StudyError(str(err)) from None
-        print(f"ensemble {len(self.seeds) - len(failed)}/{len(self.seeds)} specimens complete, "
+        members = [Study(self.member_args(s), self.sample) for s in self.seeds]
+        complete = sum(m.completed(len(m.program)) for m in members)
+        print(f"ensemble {complete}/{len(self.seeds)} specimens complete, "
               f"{_fmt_time(time.time() - t0)}; table {os.path.join(self.out, 'ensemble.csv')}, "
               f"summary {os.path.join(self.out, 'summary.md')}", flush=True)
         return 1 if failed else 0
