@@ -33,7 +33,8 @@ unload-reload loop from P down to Q (default P/100) and back to P on the way up;
 --dry-at P removes the capillary forces at P on the way up and then unloads (dry) to
 --pmin. Protocol (--preset, doc/results.md): "thesis" (the default) is the thesis' protocol
 (SCENES.md 1.5): the physical stiffness from the aggregation on, only the contact damping
-while the contact network still changes (undamped windows of --quench steps), a cell of
+while the contact network still changes (undamped windows of --prep-quench steps in the
+aggregation, --quench in the stages), a cell of
 the total grain mass (--mfac 1), criterion 4 on the total kinetic energy per grain
 (--energy total); background damping (--tvisc) only quenches, once the network no longer
 rearranges, the elastic vibrations that the contact damping cannot reach (without it no
@@ -275,22 +276,23 @@ def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
 PRESETS = {
     # the thesis' protocol (SCENES.md 1.5) as far as it reaches equilibrium: the physical
     # stiffness from the aggregation on, only the contact damping while the contact network
-    # still changes (undamped windows of 100000 steps), then background damping to quench
+    # still changes (undamped windows of 300000 steps in the aggregation, 100000 in the
+    # stages), then background damping to quench
     # the vibrations the contact damping cannot reach (doc/results.md), a cell of the total
     # grain mass, criterion 4 on the total (translational + rotational) kinetic energy per
     # grain; dt = 0.25 of the critical step of the stiffest contact present
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
-               "mfac": 1.0, "energy": "total"},
+               "prep_quench": 300000, "mfac": 1.0, "energy": "total"},
     # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
     # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
     "damped": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-               "mfac": 0.03, "energy": "translational"},
+               "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
     # damped, and E/100 up to P* = 32
     "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
               "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-              "mfac": 0.03, "energy": "translational"},
+              "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
 }
 DEFAULT_PRESET = "thesis"
 
@@ -425,7 +427,9 @@ class Study:
                 "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "kappa": a.kappa,
                 "prep_soft": a.prep_soft,
                 "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
-                "tvisc": a.tvisc, "tspin": a.tspin, "quench": a.quench, "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
+                "tvisc": a.tvisc, "tspin": a.tspin, "quench": a.quench,
+                "prep_quench": a.prep_quench,
+                "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
                 "vars": dict(sorted(a.var.items())),
@@ -512,7 +516,7 @@ class Study:
         variables = self.lammps_vars()
         variables.update({"efac": f"{self.efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
                           "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
-                          "energy": a.energy, "quench": str(a.quench),
+                          "energy": a.energy, "quench": str(a.prep_quench),
                           "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
                           "restart": names["restart"], "row": names["row"],
                           "scales": scales_tmp, "dumps": "1" if self.dump_state(None) else "0",
@@ -923,6 +927,10 @@ def parser():
                          "each stage run undamped while the contact network still changes, "
                          "and the background damping then only quenches the vibrations; 0: "
                          "damped from the start (damped, quick)")
+    ap.add_argument("--prep-quench", type=int,
+                    help="--quench of the aggregation's last phase (thesis 300000: a window "
+                         "of 100000 steps ended the undamped rearrangement too early in 2 of "
+                         "8 specimens, doc/results.md; 0: damped from the start)")
     ap.add_argument("--mfac", type=float,
                     help="cell mass / total grain mass (thesis 1; damped, quick 0.03)")
     ap.add_argument("--energy", choices=("total", "translational"),
