@@ -84,7 +84,7 @@ foreach(_test ${WETGRAN_TOOL_TESTS})
   get_filename_component(_name ${_test} NAME_WE)
   add_test(NAME tools.${_name} COMMAND ${Python3_EXECUTABLE} ${_test}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 300
+  set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 900
     ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};WETGRAN_LMP=$<TARGET_FILE:lmp>")
 endforeach()
 

@@ -18,14 +18,13 @@ is not finished contributes the states it has.
   state (a state that is not an equilibrium is not a result); sd is the sample standard
   deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
 * ``members.csv``: per member: seed, states, states in equilibrium, steps (stages and
-  preparation), wall time, e of
-  the prepared specimen and at the first state and their difference (the loss of the first
-  pressure step), the collapse slope lambda (fit of e against
-  ln P* on the loading branch over --fit, default 0.04 <= P* <= 2) and the end of Regime I
-  (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below its value
-  at the first state) and the start of Regime III (the loading P* from which the local
-  slope -de/d ln P*, after its largest value, first falls below ``REGIME_III_SLOPE``
-  lambda);
+  preparation), wall time, e and z_c of the prepared specimen, e at the first state and
+  the loss of the first pressure step (prepared - first), the collapse slope lambda (fit of
+  e against ln P* on the loading branch over --fit, default 0.04 <= P* <= 2), the end of
+  Regime I (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below
+  its value at the first state) and the start of Regime III (the loading P* from which the
+  local slope -de/d ln P*, after its largest value, first falls below
+  ``REGIME_III_SLOPE`` lambda);
 * ``summary.md``: the same as ensemble means with standard errors, and the table of e, z_c,
   z_d per state;
 * ``figures/ensemble-compression.png`` (e against log P*: mean, band of one standard error
@@ -199,18 +198,19 @@ def collapse_slope(rows, lo, hi):
 
 def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     prep = os.path.join(folder, f"seed{seed}", "prepare.csv")
-    e_prep = prep_steps = None
+    e_prep = prep_steps = zc_prep = None
     if os.path.exists(prep):
         pr = read_rows(prep)
-        e_prep = number(pr[0], "e") if pr else None
-        prep_steps = number(pr[0], "steps") if pr else None
+        if pr:
+            e_prep, zc_prep = number(pr[0], "e"), number(pr[0], "z_c")
+            prep_steps = number(pr[0], "steps")
     steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
     e_first = number(rows[0], "e") if rows else None
     lam = collapse_slope(rows, *fit)
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
             "steps": int(steps), "preparation_steps": prep_steps, "wall_s": wall,
-            "e_prepared": e_prep, "e_first": e_first,
+            "e_prepared": e_prep, "z_c_prepared": zc_prep, "e_first": e_first,
             "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
             "lambda": lam, "P_star_regime_I_end": regime_i_end(rows),
             "P_star_regime_III_start": regime_iii_start(rows, lam)}
@@ -259,6 +259,7 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
              "the specimens in equilibrium at each state ± one standard error "
              "(sd/sqrt(n_eq)).", ""]
     for label, key in (("e of the prepared specimen", "e_prepared"),
+                       ("z_c of the prepared specimen", "z_c_prepared"),
                        ("e at the first state", "e_first"),
                        ("loss of e at the first state (prepared - first)", "first_step_loss"),
                        (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
