@@ -7,7 +7,8 @@
 #      and unloaded back (57 stages, about 2-4 minutes on 2 cores), with its table, the figures and
 #      slice views of the contact network at P* = 1e-3, 1 and 1e4.
 # Everything goes to build/main-job/. WETGRAN_DEMO_CELLS (5) sets the sample size (4 n^3
-# grains), WETGRAN_DEMO_NP (2) the MPI ranks; WETGRAN_DEMO_CELLS=0 skips the study.
+# grains), WETGRAN_DEMO_NP (1) the MPI ranks (at 500 grains one rank is faster than two:
+# 14-17k against 11k steps/s here); WETGRAN_DEMO_CELLS=0 skips the study.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/build/main-job"
@@ -23,7 +24,7 @@ for law in maugis soulie; do
 done
 
 cells=${WETGRAN_DEMO_CELLS:-5}
-ranks=${WETGRAN_DEMO_NP:-2}
+ranks=${WETGRAN_DEMO_NP:-1}
 if [ "$cells" -gt 0 ]; then
   study="$out/F30V1Vm3"
   echo "== F30V1Vm3, $((4 * cells * cells * cells)) grains, $ranks rank(s): the isotropic cycle"

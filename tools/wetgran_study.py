@@ -729,18 +729,21 @@ class Study:
     def progress(self, n, total, wall, walls, t0):
         with open(self.path(n, "row.csv")) as f:
             row = next(csv.DictReader(f))
-        mean = sum(walls) / len(walls)
-        remaining = mean * (total - n)
+        # the stages after this one take about the mean of the stages so far (the
+        # preparation, walls[0], is no guide to a stage)
+        stage_walls = walls[1:]
+        remaining = (sum(stage_walls) / len(stage_walls) * (total - n) if stage_walls
+                     else None)
         if n == 0:
             what = "prepare          "
         else:
             s = self.program[n - 1]
             what = f"{s['segment']:<11s} P*={s['P_star']:<9.4g}"
         eq = "" if row["equilibrium"] == "1" else "  (no equilibrium: step limit)"
-        self.say(f"stage {n:3d}/{total} {what} e={float(row['e']):.4f} z_c={float(row['z_c']):.3f} "
-              f"steps={int(float(row['steps']))} {_fmt_time(wall)} elapsed "
-              f"{_fmt_time(time.time() - t0)} remaining ~{_fmt_time(remaining)}{eq}",
-              flush=True)
+        left = "~" + _fmt_time(remaining) if remaining is not None else "?"
+        self.say(f"stage {n:3d}/{total} {what} e={float(row['e']):.4f} "
+                 f"z_c={float(row['z_c']):.3f} steps={int(float(row['steps']))} "
+                 f"{_fmt_time(wall)} elapsed {_fmt_time(time.time() - t0)} remaining {left}{eq}")
 
 
 # ----------------------------------------------------------------------------- ensembles
