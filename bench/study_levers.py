@@ -45,14 +45,17 @@ import wetgran_ensemble as we  # noqa: E402
 SAMPLE = "F30V1Vm3"
 
 # the settings of tools/wetgran_study.py before the levers, written out in full
-OLD = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "0",
-       "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
+OLD = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0",
+       "--dtauto", "0", "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3",
+       "--check", "100"]
 # the reference (--preset damped: physical stiffness in the stages, background damping from
 # the start, light cell) and --preset quick, written out in full
-PUBLICATION = ["--preset", "damped", "--soft", "1", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
-               "--dtoverlap", "1e-5", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
-QUICK = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0", "--dtauto", "100",
-         "--dtoverlap", "1e-4", "--dtfrac", "0.25", "--tvisc", "1e-3", "--check", "100"]
+PUBLICATION = ["--preset", "damped", "--soft", "1", "--pswitch", "32", "--kappa", "0",
+               "--dtauto", "100", "--dtoverlap", "1e-5", "--dtfrac", "0.25", "--tvisc", "1e-3",
+               "--check", "100"]
+QUICK = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0",
+         "--dtauto", "100", "--dtoverlap", "1e-4", "--dtfrac", "0.25", "--tvisc", "1e-3",
+         "--check", "100"]
 
 
 def with_option(options, key, value):
@@ -124,11 +127,6 @@ def states(name, args):
         return list(csv.DictReader(f))
 
 
-def regime(row):
-    """Regime I, collapse or rest: the ranges of tools/wetgran_ensemble.py"""
-    return we.cycle_range(row)
-
-
 def compare(rows, ref):
     """largest |de| over all states and per range, largest |dz_c|"""
     out = {"I": 0.0, "collapse": 0.0, "rest": 0.0, "dz_c": 0.0}
@@ -136,7 +134,7 @@ def compare(rows, ref):
     for r, q in pairs:
         if abs(float(r["P_star"]) / float(q["P_star"]) - 1) > 1e-6 or r["branch"] != q["branch"]:
             raise RuntimeError("the runs follow different programs")
-        key = regime(q)
+        key = we.cycle_range(q)
         out[key] = max(out[key], abs(float(r["e"]) - float(q["e"])))
         out["dz_c"] = max(out["dz_c"], abs(float(r["z_c"]) - float(q["z_c"])))
     out["de"] = max(out["I"], out["collapse"], out["rest"])
@@ -230,7 +228,10 @@ def ensemble(args, seeds):
         run_driver(args, quick, QUICK + ["--seeds", seed_list, "--jobs", str(args.jobs)])
         run_driver(args, ref, PUBLICATION + ["--seeds", seed_list, "--jobs", str(args.jobs),
                                              "--specimen", quick])
-    we.compare(ref, quick, args.out, label_a="reference", label_b="quick")
+    try:
+        we.compare(ref, quick, args.out, label_a="reference", label_b="quick")
+    except we.EnsembleError as err:
+        sys.exit(f"study_levers.py --ensemble: {err}")
     print(open(os.path.join(args.out, "compare.md")).read())
 
 

@@ -277,10 +277,9 @@ PRESETS = {
     # the thesis' protocol (SCENES.md 1.5) as far as it reaches equilibrium: the physical
     # stiffness from the aggregation on, only the contact damping while the contact network
     # still changes (undamped windows of 300000 steps in the aggregation, 100000 in the
-    # stages), then background damping to quench
-    # the vibrations the contact damping cannot reach (doc/results.md), a cell of the total
-    # grain mass, criterion 4 on the total (translational + rotational) kinetic energy per
-    # grain; dt = 0.25 of the critical step of the stiffest contact present
+    # stages), then background damping to quench the vibrations the contact damping cannot
+    # reach (doc/results.md), a cell of the total grain mass, criterion 4 on the total
+    # (translational + rotational) kinetic energy per grain; dt = 0.25 of the critical step of the stiffest contact present
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
                "prep_quench": 300000, "mfac": 1.0, "energy": "total"},
@@ -515,8 +514,9 @@ class Study:
         log = self.path(n, "log")
         variables = self.lammps_vars()
         variables.update({"efac": f"{self.efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
-                          "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
-                          "energy": a.energy, "quench": str(a.prep_quench),
+                          "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}",
+                          "check": str(a.check), "energy": a.energy,
+                          "quench": str(a.prep_quench),
                           "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
                           "restart": names["restart"], "row": names["row"],
                           "scales": scales_tmp, "dumps": "1" if self.dump_state(None) else "0",
@@ -530,7 +530,7 @@ class Study:
         self.copy_prepare_row()
         for line in text.splitlines():
             if line.startswith("WARNING: ") and "step limit" in line:
-                self.say(f"  {line}", flush=True)
+                self.say(f"  {line}")
         return wall
 
     def adopt_specimen(self):
@@ -677,7 +677,7 @@ class Study:
                 fit = wetgran_plots.fit_lambda(states, outdir, lo, hi)
                 made.append(os.path.join(outdir, "lambda_fit.png"))
                 self.say(f"lambda = {fit['lambda']:.4g} over {lo:g} <= P* <= {hi:g} (loading, "
-                      f"{fit['n']} states, e_ref = {fit['e_ref']:.4g} at P* = {fit['pref']:g})")
+                         f"{fit['n']} states, e_ref = {fit['e_ref']:.4g} at P* = {fit['pref']:g})")
         return made
 
     def run(self):
@@ -686,13 +686,13 @@ class Study:
         total = len(self.program)
         self.say(self.sample.describe())
         self.say(f"N = {4 * a.cells ** 3} grains, {total} stages after the preparation, "
-              f"{a.np} rank(s), output {self.out}", flush=True)
+                 f"{a.np} rank(s), output {self.out}")
         done_now, t0 = 0, time.time()
         walls = []
         last = max([n for n in range(0, total + 1) if self.completed(n)], default=None)
         if last is not None:
             self.say(f"resuming: stages 0-{last} are completed" if last < total else
-                  "all stages are completed", flush=True)
+                     "all stages are completed")
         for n in range(0, total + 1):
             if self.completed(n):
                 walls.append(self.row_value(n, "wall_s"))
@@ -709,7 +709,7 @@ class Study:
             done_now += 1
             self.progress(n, total, wall, walls, t0)
             for w in warnings:
-                self.say(f"  {w}", flush=True)
+                self.say(f"  {w}")
             if n > 0:
                 self.write_table()
         self.copy_prepare_row()
@@ -810,7 +810,8 @@ class Ensemble:
             return seed, first
         return seed, None
 
-    def kill_children(self):
+    def kill_child(self):
+        """Stops every member's LAMMPS run (the same interface as Study.kill_child)."""
         self.stopping = True
         for study in self.studies:
             study.kill_child()
@@ -829,8 +830,8 @@ class Ensemble:
         failed = [(s, why) for s, why in results if why]
         for seed, why in failed:
             print(f"[seed {seed}] did not complete: {why}", file=sys.stderr, flush=True)
-        if not any(os.path.exists(os.path.join(self.out, f"seed{s}", "states.csv"))
-                   for s in self.seeds):
+        members = [Study(self.member_args(s), self.sample) for s in self.seeds]
+        if not any(m.completed(1) for m in members):
             print("ensemble: no member has a recorded state yet; nothing to aggregate",
                   flush=True)
             return 1 if failed else 0
@@ -838,7 +839,6 @@ class Ensemble:
             we.aggregate(self.out, a.fit or we.LAMBDA_RANGE, figures=not a.no_figures)
         except we.EnsembleError as err:
             raise StudyError(str(err)) from None
-        members = [Study(self.member_args(s), self.sample) for s in self.seeds]
         complete = sum(m.completed(len(m.program)) for m in members)
         print(f"ensemble {complete}/{len(self.seeds)} specimens complete, "
               f"{_fmt_time(time.time() - t0)}; table {os.path.join(self.out, 'ensemble.csv')}, "
@@ -1019,7 +1019,6 @@ def main(argv=None):
             shutil.rmtree(args.out)
         if seeds:
             study = Ensemble(args, sample, seeds)
-            study.kill_child = study.kill_children
 
         def on_signal(signum, frame):
             study.kill_child()
