@@ -450,8 +450,10 @@ def run_one(out, sample, seed):
     else:
         cost["error"] = tail[-8:]
         _write_json(marks["failed"], cost)
-        why = next((t for t in reversed(tail) if "ERROR" in t or "error" in t.lower()),
-                   tail[-1] if tail else f"exit {rc}")
+        # the driver's own message (wetgran_study.py: ...), else LAMMPS' ERROR line
+        why = next((t for t in tail if t.startswith("wetgran_study.py:")),
+                   next((t for t in reversed(tail) if "ERROR" in t),
+                        tail[-1] if tail else f"exit {rc}"))
         _progress(out, f"FAILED {label} (exit {rc}): {why}; log: "
                       f"{os.path.join(out, 'logs', f'{sample}-seed{seed}.log')}")
     os.remove(marks["running"])

@@ -1,0 +1,411 @@
+#!/usr/bin/python3
+"""tools/wetgran_campaign.py, campaigns/Snakefile and tools/wetgran_series.py.
+
+Without LAMMPS: the shipped campaign files (their runs counted here from the files' text),
+bad campaign files (each refused with a message naming what is wrong), a folder refusing a
+campaign of other settings, Snakemake's dry run listing exactly the expected runs, and the
+series figures drawn from tables written here (means, standard errors, the end of Regime I
+and lambda known by construction).
+
+With WETGRAN_LMP (build/lmp): the `smoke` campaign end to end on 2 cores (every run done,
+each sample's ensemble equal to a numpy aggregation of its specimens' tables, P(N_c) equal
+to a count made here from the dumps, a rerun that recomputes nothing); a campaign killed
+(kill -9 of everything it started) after its first finished run and started again: the
+finished run untouched, the others resumed, the tables equal to those of the uninterrupted
+campaign; a run that fails and a run that hits its step limit: the campaign goes on, lists
+both, and a rerun redoes only the failed run."""
+
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import numpy as np
+
+SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
+                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+TOOLS = os.path.join(SOURCE, "tools")
+CAMPAIGN = os.path.join(TOOLS, "wetgran_campaign.py")
+sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import wetgran_campaign as wc  # noqa: E402
+import wetgran_series as wsr  # noqa: E402
+from png_checks import png_ok  # noqa: E402
+
+LMP = os.environ.get("WETGRAN_LMP", "")
+HAVE_LMP = bool(LMP) and os.path.exists(LMP)
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+ENV.pop("LAMMPS_PLUGIN_PATH", None)
+if HAVE_LMP:
+    ENV["WETGRAN_LMP"] = LMP
+HAVE_SNAKEMAKE = shutil.which("snakemake") is not None
+SMOKE_RUNS = {(x, k) for x in ("F30V1Vm3", "F30V2Vm3", "F30OV1Vm3") for k in (1, 2)}
+
+
+def campaign_cli(*args, timeout=900):
+    return subprocess.run([sys.executable, CAMPAIGN, *args], env=ENV, capture_output=True,
+                          text=True, timeout=timeout)
+
+
+def write_yaml(folder, text):
+    path = os.path.join(folder, "c.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+GOOD = """name: t
+N: 32
+specimens: 2
+options: {pmax: 0.01}
+series:
+  a: {title: t, parameter: v0, samples: [F30V1Vm3, F30V2Vm3]}
+"""
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def without_wall(table):
+    return [{k: v for k, v in r.items() if k != "wall_s"} for r in table]
+
+
+class CampaignFiles(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="wetgran-campaign-")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_shipped_campaigns_list_their_runs(self):
+        for name in ("smoke", "thesis-ch3", "thesis-ch4"):
+            with open(os.path.join(SOURCE, "campaigns", f"{name}.yaml")) as f:
+                text = f.read()
+            # samples counted from the file's text: every sample name once
+            names = set(re.findall(r"\b(?:F\d\d|Po)O?(?:R\d)?V\d+Vm\d+\b", text))
+            specimens = int(re.search(r"^specimens:\s*(\d+)", text, re.M).group(1))
+            c = wc.load(name)
+            self.assertEqual(set(c.samples), names, name)
+            self.assertEqual(len(c.runs()), len(names) * specimens, name)
+        # SCENES.md 3 isotropic series: 6 + 6 + 10 + 6 + 6 + 6 + 4 samples, 40 distinct
+        self.assertEqual(len(wc.load("thesis-ch3").samples), 40)
+        self.assertEqual(len(wc.load("thesis-ch4").samples), 10)
+        c = wc.load("thesis-ch3", N=108, specimens=3, ranks=1, pmax=10, series="phi0,meniscus")
+        self.assertEqual((c.N, c.specimens, c.ranks, len(c.runs())), (108, 3, 1, 45))   # 6 + 10 samples, F30V1Vm3 in both
+        argv = c.study_argv("F30V1Vm3", 2, "X")
+        self.assertEqual(float(argv[argv.index("--pmax") + 1]), 10.0)
+        self.assertEqual(argv[argv.index("--dumps") + 1], "0.001,0.01,10")
+
+    def check_bad(self, text, *fragments):
+        with self.assertRaises(wc.CampaignError) as ctx:
+            wc.load(write_yaml(self.tmp, text))
+        for fragment in fragments:
+            self.assertIn(fragment, str(ctx.exception))
+
+    def test_bad_files(self):
+        self.check_bad(GOOD.replace("specimens:", "specimen:"), "unknown key 'specimen'",
+                       "did you mean 'specimens'")
+        self.check_bad(GOOD.replace("F30V2Vm3", "F30V7Vm3"), "series 'a'", "F30V7Vm3",
+                       "agitation levels are V1 ... V6")
+        self.check_bad(GOOD.replace("parameter: v0", "parameter: v00"), "parameter 'v00'",
+                       "did you mean 'v0'")
+        self.check_bad(GOOD.replace("pmax", "pmx"), "'pmx' is not an option",
+                       "did you mean 'pmax'")
+        self.check_bad(GOOD.replace("pmax: 0.01", "seed: 3"), "'seed' is set by the campaign")
+        self.check_bad(GOOD.replace("N: 32", "N: 100"), "N = 100 must be 4 n^3")
+        self.check_bad(GOOD.replace("F30V2Vm3", "F30V1Vm3"), "two samples with the same v0")
+        self.check_bad(GOOD.replace("pmax: 0.01", "pmax: 0.02"),
+                       "runs of F30V1Vm3 would fail", "not on the stage grid")
+        self.check_bad(GOOD.replace("specimens: 2", "specimens: 0"), "specimens must be a "
+                       "positive integer")
+        self.check_bad(GOOD + "  b: [1, 2\n", "not valid YAML")
+        self.check_bad("name: t\n", "missing key 'N'")
+        with self.assertRaises(wc.CampaignError) as ctx:
+            wc.load("thesis-ch5")
+        self.assertIn("unknown campaign 'thesis-ch5'", str(ctx.exception))
+        self.assertIn("did you mean 'thesis-ch4'", str(ctx.exception))
+        with self.assertRaises(wc.CampaignError) as ctx:
+            wc.load("smoke", series="agitaton")
+        self.assertIn("no series 'agitaton'", str(ctx.exception))
+        r = campaign_cli("check", write_yaml(self.tmp, GOOD.replace("N: 32", "N: 33")))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("N = 33 must be 4 n^3", r.stderr)
+
+    def test_folder_keeps_its_settings(self):
+        out = os.path.join(self.tmp, "out")
+        wc.claim(wc.load(write_yaml(self.tmp, GOOD)), out)
+        # more specimens and another series: the same campaign, grown
+        wc.claim(wc.load(write_yaml(self.tmp, GOOD.replace("specimens: 2", "specimens: 3"))),
+                 out)
+        with self.assertRaises(wc.CampaignError) as ctx:
+            wc.claim(wc.load(write_yaml(self.tmp, GOOD.replace("N: 32", "N: 108"))), out)
+        self.assertIn("N: 32 there, 108 here", str(ctx.exception))
+
+    @unittest.skipUnless(HAVE_SNAKEMAKE, "snakemake not installed (tools/install-deps.sh)")
+    def test_dry_run_lists_exactly_the_runs(self):
+        out = os.path.join(self.tmp, "out")
+        r = campaign_cli("run", "smoke", "--out", out, "--dry-run", timeout=300)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        jobs = dry_run_specimens(r.stdout)
+        self.assertEqual(jobs, SMOKE_RUNS)
+        self.assertEqual(len(re.findall(r"^(?:local)?rule ensemble:", r.stdout, re.M)), 3)
+        self.assertEqual(len(re.findall(r"^(?:local)?rule series:", r.stdout, re.M)), 2)
+        # a run already complete is not listed again
+        done = wc.run_dir(out, "F30V2Vm3", 2)
+        os.makedirs(done)
+        with open(os.path.join(done, "run.json"), "w") as f:
+            f.write("{}\n")
+        r = campaign_cli("run", "smoke", "--out", out, "--dry-run", timeout=300)
+        self.assertEqual(dry_run_specimens(r.stdout), SMOKE_RUNS - {("F30V2Vm3", 2)})
+
+
+def dry_run_specimens(text):
+    """(sample, seed) of the specimen jobs of a Snakemake dry run's output."""
+    jobs = set()
+    for block in re.split(r"\n(?=rule \w+:)", text):
+        if block.startswith("rule specimen:"):
+            m = re.search(r"wildcards: sample=(\w+), seed=(\d+)", block)
+            jobs.add((m.group(1), int(m.group(2))))
+    return jobs
+
+
+STATE_COLUMNS = ["state", "branch", "P_star", "sigma1_star", "sigma_m_star", "e", "z_c",
+                 "z_d", "K0", "equilibrium", "steps", "wall_s"]
+
+
+class SeriesFigures(unittest.TestCase):
+    """Series tables and figures from specimens written here with known values."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="wetgran-series-")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_means_bands_and_parameters(self):
+        text = GOOD.replace("specimens: 2", "specimens: 3").replace("pmax: 0.01", "pmax: 1e4")
+        campaign = wc.load(write_yaml(self.tmp, text))
+        out = os.path.join(self.tmp, "out")
+        wc.claim(campaign, out)
+        ks = list(range(-12, 17)) + list(range(15, -13, -1))
+        expected = {}
+        for c, sample in enumerate(campaign.series["a"]["samples"]):
+            for seed in campaign.seeds:
+                # e = e0 up to P_I = 10^(k_end/4) < 0.04, then e0 - lam ln(P*/P_I): Regime
+                # I ends at P_I, the slope of e against ln P* over the fit range is lam
+                lam, k_end, e0 = 0.2 + 0.05 * seed + 0.1 * c, -10 + seed + c, 2.3 - 0.01 * seed
+                p_end = 10 ** (k_end / 4)
+                table, emin = [], None
+                for n, k in enumerate(ks, start=1):
+                    p = 10 ** (k / 4)
+                    branch = "loading" if n <= 29 else "unloading"
+                    e = e0 - lam * max(0.0, math.log(p / p_end))
+                    if branch == "unloading":
+                        e = emin
+                    emin = e if emin is None else min(emin, e)
+                    table.append({"state": n, "branch": branch, "P_star": f"{p:.10g}",
+                                  "sigma1_star": p, "sigma_m_star": p, "e": repr(e),
+                                  "z_c": 4 + 0.1 * seed, "z_d": 2 - 0.1 * c, "K0": "",
+                                  "equilibrium": 1, "steps": 1000, "wall_s": 1})
+                    expected.setdefault((sample, n), []).append(e)
+                d = wc.run_dir(out, sample, seed)
+                os.makedirs(d)
+                with open(os.path.join(d, "states.csv"), "w", newline="") as f:
+                    w = csv.DictWriter(f, STATE_COLUMNS)
+                    w.writeheader()
+                    w.writerows(table)
+                with open(os.path.join(d, "prepare.csv"), "w") as f:
+                    f.write(f"state,e,z_c,steps,wall_s\n0,{e0!r},3.9,1000,1\n")
+                expected.setdefault((sample, "lam"), []).append(lam)
+                expected.setdefault((sample, "end"), []).append(p_end)
+            wsr.ensemble(out, sample)
+        wsr.draw(out, campaign, "a")
+        folder = os.path.join(out, "series", "a")
+        for name in ("compression", "coordination", "parameters", "pnc", "forces"):
+            png_ok(self, os.path.join(folder, f"{name}.png"), 300000)
+        drawn = rows(os.path.join(folder, "compression.csv"))
+        self.assertEqual(len(drawn), 2 * len(ks))
+        for r in drawn:
+            sample = r["sample"]
+            n = [k for k in range(1, len(ks) + 1)
+                 if abs(10 ** (ks[k - 1] / 4) / float(r["P_star"]) - 1) < 1e-6
+                 and (k <= 29) == (r["branch"] == "loading")][0]
+            v = np.array(expected[(sample, n)])
+            self.assertAlmostEqual(float(r["mean"]), v.mean(), places=9)
+            self.assertAlmostEqual(float(r["se"] or 0), v.std(ddof=1) / math.sqrt(3), places=9)
+        table = {r["sample"]: r for r in rows(os.path.join(folder, "series.csv"))}
+        for sample in campaign.series["a"]["samples"]:
+            lam = np.array(expected[(sample, "lam")])
+            end = np.array(expected[(sample, "end")])
+            r = table[sample]
+            self.assertAlmostEqual(float(r["lambda_mean"]), lam.mean(), places=6)
+            self.assertAlmostEqual(float(r["lambda_se"]), lam.std(ddof=1) / math.sqrt(3), 6)
+            # Regime I ends at P_I: the next grid state is lam ln(10)/4 > 0.02 lower
+            self.assertAlmostEqual(float(r["P_star_regime_I_end_mean"]), end.mean(), places=9)
+            self.assertAlmostEqual(float(r["P_star_regime_I_end_se"]),
+                                   end.std(ddof=1) / math.sqrt(3), places=9)
+            self.assertEqual(r["specimens"], "3")
+        self.assertFalse(rows(os.path.join(folder, "pnc.csv")))   # no dumps: nothing drawn
+
+
+@unittest.skipUnless(HAVE_LMP and HAVE_SNAKEMAKE, "needs WETGRAN_LMP and snakemake")
+class SmokeCampaign(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="wetgran-smoke-")
+        cls.out = os.path.join(cls.tmp, "smoke")
+        start = time.time()
+        cls.result = campaign_cli("run", "smoke", "--out", cls.out, "--cores", "2")
+        cls.wall = time.time() - start
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def test_1_every_run_and_its_ensemble(self):
+        r = self.result
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        done = [l for l in r.stdout.splitlines() if l.startswith("done ")]
+        self.assertEqual(len(done), 6, r.stdout)
+        self.assertIn("6 done, 0 running, 0 failed, 0 left", r.stdout)
+        for sample in ("F30V1Vm3", "F30V2Vm3", "F30OV1Vm3"):
+            tables = [rows(os.path.join(wc.run_dir(self.out, sample, k), "states.csv"))
+                      for k in (1, 2)]
+            ens = rows(os.path.join(self.out, "runs", sample, "ensemble.csv"))
+            self.assertEqual(len(ens), len(tables[0]))
+            for n, row in enumerate(ens):
+                e = np.array([float(t[n]["e"]) for t in tables if t[n]["equilibrium"] == "1"])
+                self.assertEqual(int(row["n_eq"]), len(e))
+                self.assertAlmostEqual(float(row["e_mean"]), e.mean(), places=9)
+                if len(e) == 2:
+                    self.assertAlmostEqual(float(row["e_se"]), abs(e[0] - e[1]) / 2, places=9)
+        for name in ("agitation", "iso-oedo"):
+            self.assertTrue(os.path.exists(os.path.join(self.out, "series", name,
+                                                        "series.csv")))
+        png_ok(self, os.path.join(self.out, "series", "agitation", "slices.png"), 400000)
+        png_ok(self, os.path.join(self.out, "series", "iso-oedo", "k0.png"), 300000)
+
+    def test_2_pnc_counted_from_the_dumps(self):
+        drawn = rows(os.path.join(self.out, "series", "agitation", "pnc.csv"))
+        for sample in ("F30V1Vm3", "F30V2Vm3"):
+            per = []
+            for k in (1, 2):
+                d = wc.run_dir(self.out, sample, k)
+                first = rows(os.path.join(d, "states.csv"))[0]
+                self.assertEqual(float(first["P_star"]), 1e-3)
+                n_c = count_contacts(os.path.join(d, "stages", "001.grains.dump"),
+                                     os.path.join(d, "stages", "001.pairs.dump"))
+                per.append(np.bincount(n_c, minlength=16)[:16] / len(n_c))
+            mean = np.mean(per, axis=0)
+            got = {int(r["N_c"]): float(r["P_mean"]) for r in drawn if r["sample"] == sample}
+            for n, p in got.items():
+                self.assertAlmostEqual(p, mean[n], places=9)
+            self.assertAlmostEqual(sum(got.values()), 1.0, places=9)
+
+    def test_3_rerun_recomputes_nothing(self):
+        marks = {run: os.stat(os.path.join(wc.run_dir(self.out, *run), "run.json")).st_mtime_ns
+                 for run in SMOKE_RUNS}
+        with open(os.path.join(self.out, "progress.log")) as f:
+            lines = f.read()
+        r = campaign_cli("run", "smoke", "--out", self.out, "--cores", "2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertNotIn("done ", r.stdout)
+        for run, mtime in marks.items():
+            self.assertEqual(os.stat(os.path.join(wc.run_dir(self.out, *run),
+                                                  "run.json")).st_mtime_ns, mtime)
+        with open(os.path.join(self.out, "progress.log")) as f:
+            self.assertEqual(f.read(), lines)
+        status = campaign_cli("status", self.out)
+        self.assertIn("6 done, 0 running, 0 failed, 0 left", status.stdout)
+
+    def test_4_killed_and_restarted(self):
+        out = os.path.join(self.tmp, "killed")
+        argv = [sys.executable, CAMPAIGN, "run", "smoke", "--out", out, "--cores", "1",
+                "--series", "agitation"]
+        child = subprocess.Popen(argv, env=ENV, stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL)
+        log = os.path.join(out, "progress.log")
+        deadline = time.time() + 600
+        while time.time() < deadline and not (os.path.exists(log) and "done " in open(log).read()):
+            time.sleep(0.5)
+        # everything the campaign started: driver, Snakemake, the runs and LAMMPS
+        subprocess.run(["pkill", "-9", "-f", out])
+        child.wait()
+        finished = [run for run in SMOKE_RUNS
+                    if os.path.exists(os.path.join(wc.run_dir(out, *run), "run.json"))]
+        self.assertEqual(len(finished), 1, "expected one finished run at the kill")
+        first = finished[0]
+        table = os.path.join(wc.run_dir(out, *first), "states.csv")
+        before = (os.stat(table).st_mtime_ns, open(table).read())
+        r = subprocess.run(argv, env=ENV, capture_output=True, text=True, timeout=900)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertEqual((os.stat(table).st_mtime_ns, open(table).read()), before)
+        self.assertNotIn(f"done   {first[0]} seed {first[1]}:", r.stdout)
+        for sample in ("F30V1Vm3", "F30V2Vm3"):
+            for k in (1, 2):
+                self.assertEqual(
+                    without_wall(rows(os.path.join(wc.run_dir(out, sample, k), "states.csv"))),
+                    without_wall(rows(os.path.join(wc.run_dir(self.out, sample, k),
+                                                   "states.csv"))), (sample, k))
+
+    def test_5_failed_and_step_limited_runs(self):
+        text = GOOD.replace("specimens: 2", "specimens: 1").replace(
+            "pmax: 0.01", "pmax: 0.001, max-steps: 3000")
+        path = write_yaml(self.tmp, text)
+        out = os.path.join(self.tmp, "bad")
+        # a folder of another study where the run of F30V2Vm3 goes: wetgran_study refuses
+        bad = wc.run_dir(out, "F30V2Vm3", 1)
+        os.makedirs(bad)
+        with open(os.path.join(bad, "study.json"), "w") as f:
+            json.dump({"sample": "F45V1Vm3"}, f)
+        r = campaign_cli("run", path, "--out", out, "--cores", "2")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertRegex(r.stdout, r"done   F30V1Vm3 seed 1: 0/1 states in equilibrium.*NOT "
+                                   r"in equilibrium \(step limit")
+        self.assertRegex(r.stdout, r"FAILED F30V2Vm3 seed 1 \(exit 2\): .*other settings")
+        self.assertIn("1 done, 0 running, 1 failed, 0 left", r.stdout)
+        self.assertIn("failed: F30V2Vm3 seed 1", r.stdout)
+        self.assertIn("F30V1Vm3 seed 1: 1 state(s) not in equilibrium", r.stdout)
+        mark = os.path.join(wc.run_dir(out, "F30V1Vm3", 1), "run.json")
+        mtime = os.stat(mark).st_mtime_ns
+        shutil.rmtree(bad)
+        r = campaign_cli("run", path, "--out", out, "--cores", "2")
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("done   F30V2Vm3 seed 1", r.stdout)
+        self.assertNotIn("done   F30V1Vm3", r.stdout)
+        self.assertEqual(os.stat(mark).st_mtime_ns, mtime)
+
+
+def count_contacts(grains, pairs):
+    """Contacts (gap <= 0) per grain, read here from the text of the two dumps."""
+    with open(grains) as f:
+        lines = f.read().splitlines()
+    start = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][-1]
+    cols = lines[start].split()[2:]
+    ids = [int(l.split()[cols.index("id")]) for l in lines[start + 1:] if l.strip()]
+    count = dict.fromkeys(ids, 0)
+    with open(pairs) as f:
+        lines = f.read().splitlines()
+    start = [k for k, l in enumerate(lines) if l.startswith("ITEM: BONDS")][-1]
+    cols = lines[start].split()[2:]
+    for l in lines[start + 1:]:
+        w = l.split()
+        if w and float(w[cols.index("c_gap")]) <= 0:
+            count[int(w[cols.index("c_id1")])] += 1
+            count[int(w[cols.index("c_id2")])] += 1
+    return np.array(list(count.values()))
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
