@@ -434,7 +434,8 @@ def run_one(out, sample, seed):
     rc = child.wait()
     cost = run_cost(folder, campaign.ranks)
     cost.update(sample=sample, seed=seed, ranks=campaign.ranks, N=campaign.N,
-                wall_s=time.time() - start, returncode=rc)
+                wall_s=time.time() - start, returncode=rc, host=socket.gethostname(),
+                slurm_job=os.environ.get("SLURM_JOB_ID"))
     done = sum(os.path.exists(os.path.join(run_dir(out, x, k), "run.json"))
                for x, k in campaign.runs()) + (rc == 0)
     label = f"{sample} seed {seed}"

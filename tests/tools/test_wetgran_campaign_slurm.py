@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""The campaign's Slurm route against a real Slurm: a one-node cluster (munged, slurmctld,
+slurmd of Debian's slurm-wlm, tools/slurm-local.sh) started and stopped by this test.
+
+A small campaign (smoke's agitation series, one specimen per sample, 1 rank; then one
+sample on 2 ranks) submitted through Snakemake's Slurm executor: every run is a Slurm job
+(its job id in run.json, the job COMPLETED in scontrol), and its tables equal those of the
+same campaign run on the local route (every column but the wall time). Needs root, the
+Slurm and munge packages (tools/install-deps.sh) and WETGRAN_LMP."""
+
+import csv
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
+                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+CAMPAIGN = os.path.join(SOURCE, "tools", "wetgran_campaign.py")
+CLUSTER = os.path.join(SOURCE, "tools", "slurm-local.sh")
+LMP = os.environ.get("WETGRAN_LMP", "")
+HAVE_LMP = bool(LMP) and os.path.exists(LMP)
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           WETGRAN_LMP=LMP)
+ENV.pop("LAMMPS_PLUGIN_PATH", None)
+SAMPLES = ("F30V1Vm3", "F30V2Vm3")
+
+
+def table(out, sample, seed=1):
+    with open(os.path.join(out, "runs", sample, f"seed{seed}", "states.csv"), newline="") as f:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(f)]
+
+
+def run_json(out, sample, seed=1):
+    with open(os.path.join(out, "runs", sample, f"seed{seed}", "run.json")) as f:
+        return json.load(f)
+
+
+@unittest.skipUnless(HAVE_LMP, "needs WETGRAN_LMP (build/lmp)")
+class SlurmRoute(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        if os.geteuid() != 0:
+            raise unittest.SkipTest("the one-node Slurm starts as root")
+        cls.tmp = tempfile.mkdtemp(prefix="wetgran-slurm-")
+        cls.cluster = os.path.join(cls.tmp, "cluster")
+        r = subprocess.run([CLUSTER, "start", cls.cluster], capture_output=True, text=True,
+                           timeout=120)
+        if r.returncode:
+            subprocess.run([CLUSTER, "stop", cls.cluster], timeout=60)
+            raise AssertionError(f"the one-node Slurm did not start:\n{r.stdout}{r.stderr}")
+        cls.env = dict(ENV, SLURM_CONF=os.path.join(cls.cluster, "slurm.conf"))
+
+    @classmethod
+    def tearDownClass(cls):
+        subprocess.run([CLUSTER, "stop", cls.cluster], timeout=60)
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def campaign(self, out, *extra, slurm):
+        route = ["--slurm", "--jobs", "2"] if slurm else ["--cores", "2"]
+        r = subprocess.run([sys.executable, CAMPAIGN, "run", "smoke", "--series", "agitation",
+                            "--specimens", "1", "--out", out, *route, *extra], env=self.env,
+                           capture_output=True, text=True, timeout=900)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("2 done, 0 running, 0 failed, 0 left", r.stdout)
+        return r
+
+    def scontrol_state(self, job):
+        r = subprocess.run(["scontrol", "show", "job", str(job)], env=self.env,
+                           capture_output=True, text=True, timeout=60)
+        m = re.search(r"JobState=(\w+)", r.stdout)
+        return m.group(1) if m else r.stdout + r.stderr
+
+    def test_slurm_jobs_equal_the_local_route(self):
+        for ranks in ("1", "2"):
+            with self.subTest(ranks=ranks):
+                on_slurm = os.path.join(self.tmp, f"slurm-{ranks}")
+                here = os.path.join(self.tmp, f"local-{ranks}")
+                self.campaign(on_slurm, "--ranks", ranks, slurm=True)
+                self.campaign(here, "--ranks", ranks, slurm=False)
+                for sample in SAMPLES:
+                    job = run_json(on_slurm, sample)["slurm_job"]
+                    self.assertTrue(job, f"{sample}: not run as a Slurm job")
+                    self.assertEqual(self.scontrol_state(job), "COMPLETED")
+                    self.assertIsNone(run_json(here, sample)["slurm_job"])
+                    self.assertEqual(table(on_slurm, sample), table(here, sample), sample)
+                    log = os.path.join(on_slurm, "runs", sample, "seed1", "stages", "001.log")
+                    with open(log) as f:
+                        self.assertRegex(f.read(), rf"Loop time of .* on {ranks} procs")
+                with open(os.path.join(on_slurm, "series", "agitation", "series.csv")) as a, \
+                        open(os.path.join(here, "series", "agitation", "series.csv")) as b:
+                    self.assertEqual(a.read(), b.read())
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
