@@ -52,6 +52,8 @@ SOURCE = os.path.dirname(TOOLS)
 SNAKEFILE = os.path.join(SOURCE, "campaigns", "Snakefile")
 sys.path.insert(0, TOOLS)
 
+import wetgran_series  # noqa: E402
+from wetgran_series import PARAMETERS  # noqa: E402
 import wetgran_study as ws  # noqa: E402
 
 KEYS = ("name", "description", "N", "specimens", "preset", "ranks", "options", "cluster",
@@ -59,10 +61,6 @@ KEYS = ("name", "description", "N", "specimens", "preset", "ranks", "options", "
 REQUIRED = ("name", "N", "specimens", "series")
 SERIES_KEYS = ("title", "parameter", "samples")
 CLUSTER_KEYS = ("runtime", "mem_mb", "partition", "account")
-# the series parameter: its label and the Sample attribute that gives its value
-PARAMETERS = {"phi0": ("$\\Phi_0$", "phi0"), "v0": ("$V_0/V^*$", "v0"),
-              "vm": ("$V_m/d^3$", "vm_ratio"), "mur": ("$\\mu_R/d$", "mur"),
-              "mode": ("compression", "oedo")}
 # options of wetgran_study.py that the campaign itself sets for every run
 MANAGED = ("sample", "cells", "N", "np", "seed", "seeds", "jobs", "out", "preset", "fresh",
            "specimen", "show", "list", "stop_after", "dumps", "no_figures")
@@ -705,7 +703,6 @@ def run(campaign, out, cores=None, slurm=False, jobs=None, dry_run=False):
 
 def figures(out):
     """Ensembles of every complete sample and the figures of every complete series."""
-    import wetgran_series
     campaign = from_folder(out)
     complete = [x for x in campaign.samples if all(
         os.path.exists(os.path.join(run_dir(out, x, k), "run.json")) for k in campaign.seeds)]

@@ -1,8 +1,6 @@
-#!/usr/bin/python3
-"""The comparative figures of one series of a campaign (tools/wetgran_campaign.py), from the
-ensembles of its samples (tools/wetgran_ensemble.py, reused as it is).
-
-    wetgran_series.py CAMPAIGN_DIR SERIES      (re)draw one series
+"""The comparative figures of one series of a campaign (tools/wetgran_campaign.py, which
+draws them: `wetgran_campaign.py figures DIR`), from the ensembles of its samples
+(tools/wetgran_ensemble.py, reused as it is).
 
 Written into CAMPAIGN_DIR/series/SERIES/, each figure NAME.png with NAME.csv, the numbers
 drawn:
@@ -47,6 +45,10 @@ FORCE_BINS = 24          # bins of the F_N/F_0 densities
 FORCE_STATES = (1e-2, None)   # P* of the force densities (None: the largest P*)
 LOG_PARAMETERS = ("v0", "vm", "mur")   # parameters drawn on a log axis
 SERIES_COLUMNS = ("e_prepared", "first_step_loss", "P_star_regime_I_end", "lambda")
+# the series parameter: its label and the Sample attribute (wetgran_study) that gives it
+PARAMETERS = {"phi0": ("$\\Phi_0$", "phi0"), "v0": ("$V_0/V^*$", "v0"),
+              "vm": ("$V_m/d^3$", "vm_ratio"), "mur": ("$\\mu_R/d$", "mur"),
+              "mode": ("compression", "oedo")}
 
 
 def ensemble(out, sample):
@@ -59,9 +61,8 @@ def _f(v):
 
 
 def parameter_value(sample, parameter):
-    import wetgran_campaign as wc
-    s = ws.parse_name(sample)
-    value = getattr(s, wc.PARAMETERS[parameter][1])
+    """The value of the series parameter of a sample (isotropic/oedometric for mode)."""
+    value = getattr(ws.parse_name(sample), PARAMETERS[parameter][1])
     return ("oedometric" if value else "isotropic") if parameter == "mode" else value
 
 
@@ -128,10 +129,9 @@ def write_csv(path, header, rows):
 
 
 def _label(sample, parameter):
-    import wetgran_campaign as wc
     v = parameter_value(sample, parameter)
     return f"{sample} ({v})" if parameter == "mode" else \
-        f"{sample} ({wc.PARAMETERS[parameter][0]} = {v:g})"
+        f"{sample} ({PARAMETERS[parameter][0]} = {v:g})"
 
 
 def curves(out, series, quantities, outdir, name, ylabels, x_key):
@@ -178,7 +178,6 @@ def parameters(out, series, outdir):
         pts[sample] = stats
         rows.append((sample, parameter_value(sample, par), len(members))
                     + tuple(x for q in SERIES_COLUMNS for x in stats[q][:2]))
-    import wetgran_campaign as wc
     fig, axes = plt.subplots(1, 2, figsize=(9.6, 3.6))
     for ax, q, yl in ((axes[0], "P_star_regime_I_end", "end of Regime I, $P^*$"),
                       (axes[1], "lambda", r"$\lambda$")):
@@ -198,7 +197,7 @@ def parameters(out, series, outdir):
             ax.set_xscale("log")
         if q == "P_star_regime_I_end" and ms:
             ax.set_yscale("log")
-        ax.set_xlabel(wc.PARAMETERS[par][0])
+        ax.set_xlabel(PARAMETERS[par][0])
         ax.set_ylabel(yl)
     fig.suptitle(series["title"], fontsize="medium")
     header = ["sample", par, "specimens"] + [f"{q}_{s}" for q in SERIES_COLUMNS
@@ -330,24 +329,3 @@ def draw(out, campaign, name):
         slices(out, campaign, series, outdir)
     write_csv(os.path.join(outdir, "series.csv"), header, rows)
 
-
-def main(argv=None):
-    import wetgran_campaign as wc
-    argv = sys.argv[1:] if argv is None else argv
-    if len(argv) != 2:
-        print(__doc__.split("\n\n")[1], file=sys.stderr)
-        return 2
-    try:
-        campaign = wc.from_folder(argv[0])
-        if argv[1] not in campaign.series:
-            raise wc.CampaignError(f"no series '{argv[1]}' in {argv[0]} (has "
-                                   f"{', '.join(campaign.series)})")
-        draw(argv[0], campaign, argv[1])
-    except (wc.CampaignError, we.EnsembleError) as err:
-        print(f"wetgran_series.py: {err}", file=sys.stderr)
-        return 2
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

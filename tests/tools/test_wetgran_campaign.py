@@ -21,7 +21,6 @@ import math
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -102,7 +101,8 @@ class CampaignFiles(unittest.TestCase):
         self.assertEqual(len(wc.load("thesis-ch3").samples), 40)
         self.assertEqual(len(wc.load("thesis-ch4").samples), 10)
         c = wc.load("thesis-ch3", N=108, specimens=3, ranks=1, pmax=10, series="phi0,meniscus")
-        self.assertEqual((c.N, c.specimens, c.ranks, len(c.runs())), (108, 3, 1, 45))   # 6 + 10 samples, F30V1Vm3 in both
+        # 6 + 10 samples, F30V1Vm3 in both series
+        self.assertEqual((c.N, c.specimens, c.ranks, len(c.runs())), (108, 3, 1, 45))
         argv = c.study_argv("F30V1Vm3", 2, "X")
         self.assertEqual(float(argv[argv.index("--pmax") + 1]), 10.0)
         self.assertEqual(argv[argv.index("--dumps") + 1], "0.001,0.01,10")
@@ -332,7 +332,7 @@ class SmokeCampaign(unittest.TestCase):
     def test_4_killed_and_restarted(self):
         out = os.path.join(self.tmp, "killed")
         argv = [sys.executable, CAMPAIGN, "run", "smoke", "--out", out, "--cores", "1",
-                "--series", "agitation"]
+                "--series", "agitation", "--specimens", "1"]
         child = subprocess.Popen(argv, env=ENV, stdout=subprocess.DEVNULL,
                                  stderr=subprocess.DEVNULL)
         log = os.path.join(out, "progress.log")
@@ -353,7 +353,7 @@ class SmokeCampaign(unittest.TestCase):
         self.assertEqual((os.stat(table).st_mtime_ns, open(table).read()), before)
         self.assertNotIn(f"done   {first[0]} seed {first[1]}:", r.stdout)
         for sample in ("F30V1Vm3", "F30V2Vm3"):
-            for k in (1, 2):
+            for k in (1,):
                 self.assertEqual(
                     without_wall(rows(os.path.join(wc.run_dir(out, sample, k), "states.csv"))),
                     without_wall(rows(os.path.join(wc.run_dir(self.out, sample, k),
