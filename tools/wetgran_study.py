@@ -86,6 +86,8 @@ SOURCE = os.path.dirname(TOOLS)
 STUDY = os.path.join(SOURCE, "examples", "study")
 sys.path.insert(0, TOOLS)
 
+import wetgran_lammps as wl  # noqa: E402
+
 AGITATION = {1: 0.2041, 2: 0.4082, 3: 1.2247, 4: 4.0825, 5: 12.2474, 6: 40.8248}
 MENISCUS = {1: 1e-2, 2: 5e-3, 3: 1e-3, 4: 5e-4, 5: 2.5e-4, 6: 1.25e-4, 7: 6.25e-5,
             8: 3.13e-5, 9: 1.56e-5, 10: 7.8e-6}
@@ -256,9 +258,9 @@ def build_program(pmin, pmax, loops=(), dry_at=None):
 
 def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
     """E factor per stage. kappa > 0: the stiffness level schedule, the smallest factor that
-    keeps kappa_1 = (E~/max(P, P_unit))^(2/3) (Hertz; linear: K_N/(d max(P, P_unit)))
+    keeps kappa_1 = (E~/max(P, P_unit))^(2/3) (Hertz; linear: K_N/(<d> max(P, P_unit)))
     at least kappa at the largest P* so far, at most 1: factor = kappa_unit max(P*, 1),
-    kappa_unit = kappa^(3/2) P_unit / E~ (linear: kappa P_unit / (K_N/d)), see
+    kappa_unit = kappa^(3/2) P_unit / E~ (linear: kappa P_unit <d>/ K_N), see
     kappa_unit(). Else soft while the largest P* so far is <= pswitch, then 1. Never
     softer than before (the contacts of a state loaded with a stiffer law would creep)."""
     peak, factors = 0.0, []
@@ -300,30 +302,36 @@ def material_value(name, overrides):
     """A variable of examples/study/material.lmp: the --var value, else its default."""
     if name in overrides:
         return float(overrides[name])
-    with open(os.path.join(STUDY, "material.lmp")) as f:
-        for line in f:
-            w = line.split()
-            if len(w) >= 4 and w[0] == "variable" and w[1] == name and w[2] == "index":
-                return float(w[3])
-    raise StudyError(f"material.lmp has no variable {name}")
+    values = wl.script_variables(os.path.join(STUDY, "material.lmp")).values
+    if name not in values:
+        raise StudyError(f"material.lmp has no variable {name}")
+    return float(values[name])
 
 
-def kappa_unit(sample, overrides, kappa):
-    """kappa^(3/2) P_unit / E~ (Hertz) or kappa P_unit d / K_N (linear, RPR samples), with
-    P_unit = F_0/<d^2> = pi Gamma cos(theta) <d>/<d^2> (SCENES 5, 6; polydisperse d_max =
-    2 d_min: <d> = 4/3 d_min, <d^2> = 8/3 ln 2 d_min^2): the E factor at which kappa_1 =
-    kappa for P* <= 1."""
-    v = lambda name: material_value(name, overrides)
-    d = v("d")
-    mean_d, mean_d2 = ((4.0 / 3.0) * d, (8.0 / 3.0) * math.log(2.0) * d * d) if sample.poly \
-        else (d, d * d)
-    punit = math.pi * v("gamma") * math.cos(math.radians(v("theta"))) * mean_d / mean_d2
-    if sample.rpr:
-        return kappa * punit / v("knd")
+def kappa_unit(scales, linear, overrides, kappa):
+    """The E (linear: K_N) factor at which kappa_1 = kappa for P* <= 1, from the specimen's
+    scales (scales.csv: P_unit = F_0/<d^2>, <d> = d_mean) and the material: Hertz
+    kappa^(3/2) P_unit/E~, E~ = E/(1 - nu^2); linear kappa P_unit <d>/K_N, K_N = knd d
+    (kappa_1 = K_N/(<d> max(P, P_unit)))."""
+    v = lambda name: material_value(name, overrides)    # noqa: E731
+    punit, mean_d = float(scales["P_unit"]), float(scales["d_mean"])
+    if linear:
+        return kappa * punit * mean_d / (v("knd") * v("d"))
     return kappa ** 1.5 * punit / (v("E") / (1.0 - v("nu") ** 2))
 
 
 # ------------------------------------------------------------------------ running LAMMPS
+
+_KNOWN = {}
+
+
+def script_known(script):
+    """The variables a -var may set in examples/study/SCRIPT (wetgran_lammps)."""
+    if script not in _KNOWN:
+        _KNOWN[script] = set(wl.script_variables(os.path.join(STUDY, script),
+                                                 {"dir": STUDY}).known)
+    return _KNOWN[script]
+
 
 def _fmt_time(seconds):
     seconds = int(round(seconds))
@@ -406,13 +414,39 @@ class Study:
         self.out = os.path.abspath(args.out)
         self.stages_dir = os.path.join(self.out, "stages")
         self.program = build_program(args.pmin, args.pmax, args.loops, args.dry_at)
-        # E factors: [preparation (that of stage 1), stage 1, stage 2, ...]
-        unit = kappa_unit(sample, args.var, args.kappa) if args.kappa > 0 else 0.0
-        factors = stiffness(self.program, args.soft, args.pswitch, args.kappa, unit)
-        # the preparation at most at prep_soft (a stiffer stage 1 raises it in steps)
-        self.efac = [min(factors[0], args.prep_soft)] + factors
-        self.child = None
+        self._efac = None
+        self.child = wl.Child()
         self.tag = ""        # prefix of the progress lines (the seed, in an ensemble)
+        self.check_vars()
+
+    @property
+    def efac(self):
+        """E factors: [preparation (at most that of stage 1), stage 1, stage 2, ...]; with
+        --kappa from the specimen's scales (specimen_scales())."""
+        if self._efac is None:
+            a = self.args
+            unit = (kappa_unit(self.specimen_scales(), bool(self.sample.rpr), a.var, a.kappa)
+                    if a.kappa > 0 else 0.0)
+            factors = stiffness(self.program, a.soft, a.pswitch, a.kappa, unit)
+            # the preparation at most at prep_soft (a stiffer stage 1 raises it in steps)
+            self._efac = [min(factors[0], a.prep_soft)] + factors
+        return self._efac
+
+    def specimen_scales(self):
+        """The scales of the specimen (F_0, P_unit, <d>, ...): its scales.csv, that of
+        --specimen, or, before the preparation, those of its grains on the lattice
+        (in.prepare only=scales: the same grains and pair coefficients)."""
+        for folder in (self.out, self.args.specimen):
+            if folder and os.path.exists(os.path.join(folder, "scales.csv")):
+                with open(os.path.join(folder, "scales.csv")) as f:
+                    return next(csv.DictReader(f))
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "scales.csv")
+            variables = dict(self.lammps_vars(), only="scales", scales=path)
+            self.lammps("in.prepare", variables, "none", "the specimen's scales", cwd=tmp)
+            with open(path) as f:
+                return next(csv.DictReader(f))
 
     def say(self, *items, **kw):
         kw.setdefault("flush", True)
@@ -458,53 +492,83 @@ class Study:
     def completed(self, n):
         return os.path.exists(self.path(n, "row.csv"))
 
-    def lammps_vars(self):
+    def lammps_vars(self, script=None):
+        """The variables of every run of SCRIPT: the folder, size, seed, the sample's and the
+        --var values that SCRIPT uses (none when SCRIPT is None)."""
         a = self.args
         v = {"dir": STUDY, "cells": str(a.cells), "seed": str(a.seed)}
         v.update(self.sample.lammps_vars())
-        v.update(a.var)
+        if script:
+            v.update({k: x for k, x in a.var.items() if k in script_known(script)})
         return v
 
-    def command(self, script, variables, log):
-        a = self.args
-        cmd = [a.lmp, "-in", os.path.join(STUDY, script), "-log", log, "-screen", "none",
-               "-nocite"]
-        for key, value in variables.items():
-            cmd += ["-var", key, str(value)]
-        if a.np > 1:
-            cmd = [a.mpirun, "-np", str(a.np)] + (["--oversubscribe"] if a.oversubscribe
-                                                  else []) + cmd
-        return cmd
+    def check_vars(self):
+        """StudyError for a --var that neither in.prepare nor in.stage uses (a misspelt name
+        would otherwise leave the script's default), or one the driver sets from its own
+        options."""
+        placeholders = {k: "-" for k in ("restart", "row", "grains", "pairs")}
+        driven = set(self.prepare_vars(placeholders, "-", [1.0])) | set(
+            self.stage_vars(1, placeholders, {"F0": "0", "P_unit": "0"}, [1.0, 1.0])) | {
+            "dir", "cells", "seed", "only"}
+        given = set(self.args.var)
+        known = script_known("in.prepare") | script_known("in.stage")
+        unknown = sorted(given - known)
+        if unknown:
+            raise StudyError(f"--var {', '.join(unknown)}: no such variable in "
+                             f"examples/study (in.prepare, in.stage and the files they "
+                             f"include); --var may set: {' '.join(sorted(known - driven))}")
+        if given & driven:
+            raise StudyError(f"--var {', '.join(sorted(given & driven))}: set by the driver "
+                             "from its options (wetgran_study.py --help)")
 
-    def run_lammps(self, cmd, log, label):
-        env = dict(os.environ)
-        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    def lammps(self, script, variables, log, label, cwd=None):
+        """Runs examples/study/SCRIPT once (in the stages folder, or cwd; mpirun -np K when
+        --np K > 1); the text of its log."""
+        a = self.args
+        cmd = wl.command(a.lmp, os.path.join(STUDY, script), variables, log=log,
+                         screen="none", np=a.np, mpirun=a.mpirun,
+                         mpi_args=["--oversubscribe"] if a.oversubscribe else [])
         # LAMMPS (or mpirun) stays in the driver's process group (Ctrl-C stops both) and gets
         # SIGTERM when the driver dies, also by SIGKILL (Linux prctl PR_SET_PDEATHSIG)
-        self.child = subprocess.Popen(cmd, cwd=self.stages_dir, env=env,
-                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                      text=True, preexec_fn=_die_with_parent)
-        output, _ = self.child.communicate()
-        rc, self.child = self.child.returncode, None
-        text = open(log).read() if os.path.exists(log) else ""
-        if rc != 0:
-            errors = [l for l in (text + output).splitlines() if "ERROR" in l and
-                      not l.lstrip().startswith(("if ", "print", "\"print"))]
-            tail = "\n".join((errors or (text + output).splitlines())[-12:])
-            raise StudyError(f"{label}: LAMMPS failed (exit {rc}), log {log}:\n{tail}\n"
-                             f"command: {' '.join(cmd)}")
-        return text
+        try:
+            return self.child.run(cmd, cwd=cwd or self.stages_dir, log=log, label=label,
+                                  preexec_fn=_die_with_parent).log
+        except wl.LammpsError as err:
+            raise StudyError(str(err)) from None
 
     def kill_child(self):
-        if self.child is not None and self.child.poll() is None:
-            try:
-                self.child.terminate()
-                self.child.wait(timeout=30)
-            except (ProcessLookupError, subprocess.TimeoutExpired):
-                self.child.kill()
+        self.child.kill()
 
     # -------------------------------------------------------------------------- stages
+
+    def prepare_vars(self, names, scales, efac):
+        """The variables of in.prepare that the driver sets from its options: names of the outputs (restart, row, grains, pairs),
+        scales the path of the scales table, efac the E factors."""
+        a = self.args
+        return {"efac": f"{efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
+                  "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
+                  "energy": a.energy, "quench": str(a.prep_quench),
+                  "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
+                  "restart": names["restart"], "row": names["row"], "scales": scales,
+                  "dumps": "1" if self.dump_state(None) else "0",
+                  "grains": names["grains"], "pairs": names["pairs"]}
+
+    def stage_vars(self, n, names, sc, efac):
+        """The variables of in.stage for stage n that the driver sets from its options: names of the outputs, sc the specimen's
+        scales, efac the E factors."""
+        a, s = self.args, self.program[n - 1]
+        return {
+            "in": self.path(n - 1, "restart"), "out": names["restart"],
+            "pstar": f"{s['P_star']:.10g}", "mode": "oedo" if self.sample.oedo else "iso",
+            "efac": f"{efac[n]:g}", "efac_prev": f"{efac[n - 1]:g}",
+            "dry": str(s["dry"]), "F0": sc["F0"], "punit": sc["P_unit"],
+            "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
+            "dtauto": str(a.dtauto), "dtoverlap": f"{a.dtoverlap:g}",
+            "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
+            "tinertial": f"{a.tinertial:g}", "quench": str(a.quench), "energy": a.energy,
+            "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
+            "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
+            "grains": names["grains"], "pairs": names["pairs"]}
 
     def prepare(self):
         a, n = self.args, 0
@@ -512,17 +576,10 @@ class Study:
         names = {k: self.path(n, f"{k}.{tag}") for k in ("restart", "row", "grains", "pairs")}
         scales_tmp = os.path.join(self.out, f"scales.csv.{tag}")
         log = self.path(n, "log")
-        variables = self.lammps_vars()
-        variables.update({"efac": f"{self.efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
-                          "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}",
-                          "check": str(a.check), "energy": a.energy,
-                          "quench": str(a.prep_quench),
-                          "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
-                          "restart": names["restart"], "row": names["row"],
-                          "scales": scales_tmp, "dumps": "1" if self.dump_state(None) else "0",
-                          "grains": names["grains"], "pairs": names["pairs"]})
+        variables = dict(self.lammps_vars("in.prepare"),
+                         **self.prepare_vars(names, scales_tmp, self.efac))
         start = time.time()
-        text = self.run_lammps(self.command("in.prepare", variables, log), log, "preparation")
+        text = self.lammps("in.prepare", variables, log, "preparation")
         wall = time.time() - start
         # scales.csv first: stage 0 counts as completed once its row exists (commit)
         _replace(scales_tmp, os.path.join(self.out, "scales.csv"))
@@ -590,23 +647,10 @@ class Study:
         tag = f"tmp{os.getpid()}"
         names = {k: self.path(n, f"{k}.{tag}") for k in ("restart", "row", "grains", "pairs")}
         log = self.path(n, "log")
-        sc = self.scales()
-        variables = self.lammps_vars()
-        variables.update({
-            "in": self.path(n - 1, "restart"), "out": names["restart"],
-            "pstar": f"{s['P_star']:.10g}", "mode": "oedo" if self.sample.oedo else "iso",
-            "efac": f"{self.efac[n]:g}", "efac_prev": f"{self.efac[n - 1]:g}",
-            "dry": str(s["dry"]), "F0": sc["F0"], "punit": sc["P_unit"],
-            "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
-            "dtauto": str(a.dtauto), "dtcheck": f"{a.dtoverlap:g}",
-            "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
-            "tinertial": f"{a.tinertial:g}", "quench": str(a.quench),
-            "energy": a.energy,
-            "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
-            "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
-            "grains": names["grains"], "pairs": names["pairs"]})
+        variables = dict(self.lammps_vars("in.stage"),
+                         **self.stage_vars(n, names, self.scales(), self.efac))
         start = time.time()
-        text = self.run_lammps(self.command("in.stage", variables, log), log, f"stage {n}")
+        text = self.lammps("in.stage", variables, log, f"stage {n}")
         wall = time.time() - start
         warnings = [l for l in text.splitlines() if l.startswith("WARNING: stage step limit")]
         self.commit(n, names, wall, {"loop": s["loop"]})
@@ -994,6 +1038,7 @@ def main(argv=None):
         if args.tspin is None:
             args.tspin = args.tvisc
         args.var = dict(args.var)
+        args.lmp = os.path.abspath(args.lmp)
         seeds = parse_seeds(args.seeds) if args.seeds else None
         kind = "ensemble" if seeds else "study"
         args.out = args.out or f"{kind}-{sample.name}-N{4 * args.cells ** 3}"
