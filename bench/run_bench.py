@@ -32,6 +32,8 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "tools"))
+import wetgran_lammps as wl  # noqa: E402
 
 SCENES = ["packing", "aggregate"]
 MODELS = ["wetgran_dry", "wetgran_rpr", "wetgran_full", "gran_hertz_history", "granular_full"]
@@ -47,9 +49,7 @@ ENV = dict(os.environ)    # LD_LIBRARY_PATH points at the snapshot of liblammps,
 RETRY_WAIT_S = 30     # build/lmp may be missing for a moment while others rebuild it
 RETRY_TRIES = 10
 
-RE_LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 RE_CPU = re.compile(r"([0-9.]+)% CPU use")
-RE_PAIR = re.compile(r"^Pair\s*\|.*\|\s*([0-9.]+)\s*$", re.M)
 RE_NEIGH = re.compile(r"Ave neighs/atom = ([0-9.eE+-]+)")
 RE_STATS = re.compile(r"BENCH_STATS (before|after) contacts_per_grain (\S+) bridges_per_grain (\S+)")
 RE_PHI = re.compile(r"BENCH_GEOMETRY solid_fraction (\S+)")
@@ -64,15 +64,13 @@ def parse_log(text):
     timed = text[mark:]
     end = timed.find("BENCH_STATS after")
     section = timed if end < 0 else timed[:end]
-    m = RE_LOOP.search(section)
-    if not m:
-        raise ValueError("no 'Loop time' line after the BENCH_TIMED_RUN marker")
-    out = {"loop": float(m.group(1)), "procs": int(m.group(2)), "steps": int(m.group(3)),
-           "atoms": int(m.group(4))}
+    try:
+        out = wl.loop_time(section)
+    except wl.LammpsError:
+        raise ValueError("no 'Loop time' line after the BENCH_TIMED_RUN marker") from None
     cpu = RE_CPU.search(section)
     out["cpu"] = float(cpu.group(1)) if cpu else float("nan")
-    pair = RE_PAIR.search(section)
-    out["pair_pct"] = float(pair.group(1)) if pair else float("nan")
+    out["pair_pct"] = wl.timing_share(section, "Pair")
     neigh = RE_NEIGH.search(section)
     out["neigh"] = float(neigh.group(1)) if neigh else float("nan")
     for when, z, b in RE_STATS.findall(text):
@@ -89,23 +87,22 @@ def parse_log(text):
 
 
 def run_case(lmp, scene, model, steps, logdir):
-    cmd = [lmp, "-in", "in." + scene, "-var", "model", model, "-var", "steps", str(steps),
-           "-log", "none", "-echo", "none"]
+    cmd = wl.command(lmp, "in." + scene, {"model": model, "steps": steps}, log="none",
+                     echo="none", nocite=False, cwd=HERE)
     last_error = ""
     for attempt in range(RETRY_TRIES):
         try:
-            proc = subprocess.run(cmd, cwd=HERE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  universal_newlines=True, env=ENV)
-            text = proc.stdout
+            proc = wl.run(cmd, cwd=HERE, env=ENV, check=False)
+            text = proc.output
             if proc.returncode == 0:
                 if logdir:
                     with open(os.path.join(logdir, "%s_%s.log" % (scene, model)), "w") as f:
                         f.write(text)
                 return parse_log(text)
-            last_error = "exit status %d: %s" % (proc.returncode, text.strip()[-400:])
+            last_error = "exit status %d: %s" % (proc.returncode, wl.error_tail(text)[-400:])
             if "ERROR" in text:    # an input error does not go away by waiting
                 break
-        except OSError as e:    # binary missing or not executable (being rebuilt)
+        except wl.LammpsError as e:    # binary missing or not executable (being rebuilt)
             last_error = str(e)
         print("  %s/%s failed (%s); retrying in %d s" % (scene, model, last_error[:200],
                                                          RETRY_WAIT_S), flush=True)
@@ -120,20 +117,20 @@ def callgrind_instructions(lmp, scene, model, steps, tmpdir):
     totals = []
     for n in (0, steps):
         out = os.path.join(tmpdir, "callgrind.%s.%s.%d" % (scene, model, n))
-        cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, lmp, "-in",
-               "in." + scene, "-var", "model", model, "-var", "steps", str(n), "-log", "none",
-               "-echo", "none"]
+        cmd = wl.command(lmp, "in." + scene, {"model": model, "steps": n}, log="none",
+                         echo="none", nocite=False, cwd=HERE,
+                         prefix=["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out])
         for attempt in range(RETRY_TRIES):
-            proc = subprocess.run(cmd, cwd=HERE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  universal_newlines=True, env=ENV)
+            proc = wl.run(cmd, cwd=HERE, env=ENV, check=False)
             if proc.returncode == 0 and os.path.isfile(out):
                 break
             print("  callgrind %s/%s failed; retrying in %d s" % (scene, model, RETRY_WAIT_S),
                   flush=True)
             time.sleep(RETRY_WAIT_S)
         else:
-            raise RuntimeError("callgrind %s/%s failed: %s" % (scene, model, proc.stdout[-400:]))
-        atoms = parse_log(proc.stdout)["atoms"]
+            raise RuntimeError("callgrind %s/%s failed: %s" % (scene, model,
+                                                               wl.error_tail(proc.output)))
+        atoms = parse_log(proc.output)["atoms"]
         total = None
         with open(out) as f:
             for line in f:

@@ -16,25 +16,23 @@ import argparse
 import os
 import re
 import statistics
-import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "tools"))
+import wetgran_lammps as wl  # noqa: E402
 
 
 def run(args, model, cells, ranks):
-    cmd = [args.lmp, "-in", "in.packing", "-var", "model", model, "-var", "cells", str(cells),
-           "-var", "steps", str(args.steps), "-log", "none", "-echo", "none", "-nocite"]
-    if ranks > 1:
-        cmd = ["mpirun", "-np", str(ranks)] + cmd
-    cmd = ["/usr/bin/time", "-f", "MAXRSS_KB %M"] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    p = subprocess.run(cmd, cwd=HERE, env=env, capture_output=True, text=True, check=True)
-    text = p.stdout
-    timed = text[text.index("BENCH_TIMED_RUN"):]
-    loop = float(re.search(r"Loop time of (\S+) on", timed).group(1))
+    cmd = wl.command(args.lmp, "in.packing", {"model": model, "cells": cells,
+                                               "steps": args.steps},
+                     log="none", echo="none", np=ranks, prefix=["/usr/bin/time", "-f",
+                                                                "MAXRSS_KB %M"], cwd=HERE)
+    text = wl.run(cmd, cwd=HERE, label=f"in.packing {model} {cells} cells {ranks} ranks").output
+    loop = wl.loop_time(text, after="BENCH_TIMED_RUN")["loop"]
     memory = float(re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| \S+ \| (\S+)",
                               text)[-1])
-    rss = float(re.search(r"MAXRSS_KB (\d+)", p.stderr).group(1)) / 1024
+    rss = float(re.search(r"MAXRSS_KB (\d+)", text).group(1)) / 1024
     return loop, memory, rss
 
 

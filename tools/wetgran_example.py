@@ -20,12 +20,12 @@ given tolerance (force, moment and stress; kinetic energy: its square) or for ma
 
 import argparse
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import wetgran_analysis as wa  # noqa: E402
+import wetgran_lammps as wl  # noqa: E402
 
 ZH = "0 0.005 0.01 0.02 0.05 0.1 0.2"    # h/d of the z(h) table
 STATE_COLUMNS = [
@@ -143,14 +143,9 @@ def run_example(lmp, outdir, cells=4, loading=(0.1, 0.3, 1, 3, 10, 30),
     script = os.path.join(outdir, "in.oedometer")
     with open(script, "w") as f:
         f.write(lammps_input(cells, loading, unloading, tolerance, max_steps))
-    command = [lmp, "-in", "in.oedometer", "-log", "log.lammps", "-screen", "none"]
-    if mpirun:
-        command = [mpirun, "-np", str(nprocs)] + command
-    done = subprocess.run(command, cwd=outdir, capture_output=True, text=True)
-    if done.returncode != 0:
-        log = os.path.join(outdir, "log.lammps")
-        tail = open(log).read()[-2000:] if os.path.exists(log) else done.stdout[-2000:]
-        raise RuntimeError(f"LAMMPS failed ({done.returncode}):\n{tail}\n{done.stderr[-2000:]}")
+    wl.run(wl.command(lmp, "in.oedometer", log="log.lammps", screen="none", nocite=False,
+                      np=nprocs, mpirun=mpirun or "mpirun"), cwd=outdir, log="log.lammps",
+           label="the oedometric example")
     states_path = os.path.join(outdir, "states.csv")
     states = wa.read_states(states_path)
     tables = {"states": states_path}
@@ -182,8 +177,12 @@ def main(argv=None):
     ap.add_argument("--pmin", type=float, default=1.0, help="lambda fit range (loading)")
     ap.add_argument("--pmax", type=float, default=30.0)
     args = ap.parse_args(argv)
-    tables = run_example(args.lmp, args.outdir, args.cells, _floats(args.loading),
-                         _floats(args.unloading), args.tolerance, args.max_steps)
+    try:
+        tables = run_example(args.lmp, args.outdir, args.cells, _floats(args.loading),
+                             _floats(args.unloading), args.tolerance, args.max_steps)
+    except wl.LammpsError as err:
+        print(f"wetgran_example.py: {err}", file=sys.stderr)
+        return 1
     if args.figures:
         import wetgran_plots
         states = wa.read_states(tables["states"])

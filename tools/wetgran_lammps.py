@@ -307,7 +307,8 @@ class Child:
                                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                          text=True, preexec_fn=preexec_fn)
         except OSError as err:
-            raise LammpsError(f"{label}: cannot run '{cmd[0]}': {err.strerror}") from None
+            raise LammpsError(f"{label}: cannot run LAMMPS '{cmd[0]}': {err.strerror}") \
+                from None
         output, _ = self.proc.communicate()
         rc, self.proc = self.proc.returncode, None
         path = None if log in (None, "none") else (

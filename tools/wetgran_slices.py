@@ -31,7 +31,6 @@ import argparse
 import io
 import os
 import re
-import subprocess
 import sys
 
 import matplotlib
@@ -44,6 +43,9 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(SOURCE, "tools"))
+import wetgran_lammps as wl  # noqa: E402
+
 DEFAULT_LMP = os.environ.get("WETGRAN_LMP") or os.path.join(SOURCE, "build", "lmp")
 AXES = "xyz"
 DPI = 100               # small PNGs (< 150 kB)
@@ -401,17 +403,12 @@ def run_lammps(lmp, restart, outdir, state, skin=0.0, plugin=None, commands=()):
         f.write(lammps_input(os.path.abspath(restart), grains, pairs, skin, plugin, commands))
     if not os.path.isfile(restart):
         raise SliceError(f"no restart file {restart}")
+    log = base + ".log"
     try:
-        done = subprocess.run([lmp, "-in", base + ".in", "-log", base + ".log", "-screen",
-                               "none"], cwd=outdir, capture_output=True, text=True)
-    except OSError as err:
-        raise SliceError(f"cannot run LAMMPS '{lmp}': {err.strerror} (give --lmp)")
-    log = os.path.join(outdir, base + ".log")
-    text = open(log).read() if os.path.exists(log) else ""
-    if done.returncode != 0:
-        errors = [ln for ln in (text + done.stdout + done.stderr).splitlines() if "ERROR" in ln]
-        tail = "\n".join(errors[:3]) or (text + done.stdout + done.stderr)[-1500:]
-        raise SliceError(f"LAMMPS failed on {restart} ({done.returncode}), see {log}:\n{tail}")
+        text = wl.run(wl.command(lmp, base + ".in", log=log, screen="none", nocite=False),
+                      cwd=outdir, log=log, label=f"LAMMPS on {restart}").log
+    except wl.LammpsError as err:
+        raise SliceError(f"{err} (give --lmp)" if "cannot run" in str(err) else str(err))
     m = re.search(r"^WETGRAN_SLICES F0 (\S+)", text, re.M)
     f0 = float(m.group(1)) if m else None
     return os.path.join(outdir, grains), os.path.join(outdir, pairs), f0

@@ -35,6 +35,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import wetgran_lammps as wl  # noqa: E402
 INPUTS = ["scene.lmp", "moments.lmp", "method_cell.lmp", "method_deform.lmp",
           "in.prepare", "in.step"]
 
@@ -90,18 +92,14 @@ def fingerprint(path):
     return f"{h.hexdigest()[:12]} (mtime {mtime:%Y-%m-%d %H:%M:%S})"
 
 
-def run_lammps(lmp, workdir, args, log, env):
-    start = time.time()
-    result = subprocess.run([lmp, "-nocite", "-screen", "none", "-log", log] + args,
-                            cwd=workdir, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - start
-    path = os.path.join(workdir, log)
-    text = open(path).read() if os.path.isfile(path) else ""
-    if result.returncode != 0:
-        print(text[-3000:], result.stdout[-2000:])
-        raise SystemExit(f"LAMMPS failed ({result.returncode}): {' '.join(args)}")
-    return text, wall
+def run_lammps(lmp, workdir, script, variables, log, env):
+    try:
+        result = wl.run(wl.command(lmp, script, variables, log=log, screen="none",
+                                   cwd=workdir), cwd=workdir, env=env, log=log,
+                        label=f"{script} ({log})")
+    except wl.LammpsError as err:
+        raise SystemExit(str(err)) from None
+    return result.log, result.wall
 
 
 def stress_settled(text, start_step):
@@ -161,16 +159,13 @@ def main():
     for n, seed in scenes:
         tag = f"n{n}_s{seed}"
         restart = f"start_{tag}.restart"
-        text, wall = run_lammps(lmp, args.workdir,
-                                ["-in", "in.prepare", "-var", "n", str(n), "-var", "seed",
-                                 str(seed), "-var", "restart", restart, "-var", "tvisc",
-                                 str(args.tvisc)],
-                                f"log.prepare.{tag}", env)
+        text, wall = run_lammps(lmp, args.workdir, "in.prepare",
+                                {"n": n, "seed": seed, "restart": restart,
+                                 "tvisc": args.tvisc}, f"log.prepare.{tag}", env)
         m = RE_PREP.search(text)
         if not m or float(m.group(2)) != 1.0:
             raise SystemExit(f"{tag}: the start state did not reach equilibrium")
-        atoms = int(re.search(r"Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms",
-                              text).group(1))
+        atoms = wl.loop_time(text)["atoms"]
         preps[(n, seed)] = dict(atoms=atoms, steps=int(m.group(1)), e=float(m.group(4)),
                                 z=float(m.group(5)), wall=wall)
         print(f"{tag}: prepared, {atoms} grains, equilibrium after {m.group(1)} steps, "
@@ -183,11 +178,9 @@ def main():
 
         def run_case(method, params, extra=False):
             label = "_".join(f"{k}{v}" for k, v in params.items())
-            var = ["-var", "method", method, "-var", "restart", restart, "-var", "maxsteps",
-                   str(args.maxsteps), "-var", "tvisc", str(args.tvisc)]
-            for k, v in params.items():
-                var += ["-var", k, str(v)]
-            text, wall = run_lammps(lmp, args.workdir, ["-in", "in.step"] + var,
+            var = dict({"method": method, "restart": restart, "maxsteps": args.maxsteps,
+                        "tvisc": args.tvisc}, **params)
+            text, wall = run_lammps(lmp, args.workdir, "in.step", var,
                                     f"log.{tag}.{method}_{label}", env)
             r = RE_RESULT.search(text)
             if not r:

@@ -11,27 +11,23 @@ the added cost against `nve` of the same round (median over the rounds).
 """
 import argparse
 import os
-import re
 import statistics
-import subprocess
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "tools"))
+import wetgran_lammps as wl  # noqa: E402
 
 
 def run(args, variant, check, plugin):
-    cmd = [args.lmp, "-in", "in.fixcost", "-log", "none", "-nocite", "-var", "restart",
-           os.path.abspath(args.restart), "-var", "variant", variant, "-var", "steps",
-           str(args.steps), "-var", "check", str(check), "-var", "plugin", plugin,
-           "-var", "useplugin", "0" if plugin == "none" else "1"]
-    if args.np > 1:
-        cmd = ["mpirun", "-np", str(args.np)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    text = subprocess.run(cmd, cwd=HERE, env=env, capture_output=True, text=True,
-                          check=True).stdout
+    cmd = wl.command(args.lmp, "in.fixcost", {
+        "restart": os.path.abspath(args.restart), "variant": variant, "steps": args.steps,
+        "check": check, "plugin": plugin, "useplugin": "0" if plugin == "none" else "1"},
+        log="none", np=args.np, cwd=HERE)
+    text = wl.run(cmd, cwd=HERE, label=f"in.fixcost {variant}").output
     timed = text[text.index("BENCH_TIMED_RUN"):]
-    loop = float(re.search(r"Loop time of (\S+)", timed).group(1))
-    modify = float(re.search(r"^Modify\s*\|.*\|\s*(\S+)\s*$", timed, re.M).group(1))
-    pair = float(re.search(r"^Pair\s*\|.*\|\s*(\S+)\s*$", timed, re.M).group(1))
+    loop = wl.loop_time(timed)["loop"]
+    modify, pair = wl.timing_share(timed, "Modify"), wl.timing_share(timed, "Pair")
     return loop, modify, pair
 
 
