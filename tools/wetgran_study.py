@@ -443,7 +443,7 @@ class Study:
         import tempfile
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "scales.csv")
-            variables = dict(self.lammps_vars(), only="scales", scales=path)
+            variables = dict(self.lammps_vars("in.prepare"), only="scales", scales=path)
             self.lammps("in.prepare", variables, "none", "the specimen's scales", cwd=tmp)
             with open(path) as f:
                 return next(csv.DictReader(f))

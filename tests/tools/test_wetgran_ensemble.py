@@ -24,18 +24,10 @@ import unittest
 
 import numpy as np
 
-SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
-                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-TOOLS = os.path.join(SOURCE, "tools")
-DRIVER = os.path.join(TOOLS, "wetgran_study.py")
-sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_runs import DRIVER, ENV, HAVE_LMP, LMP, TOOLS, run_driver  # noqa: E402
 
 import wetgran_ensemble as we  # noqa: E402
-
-LMP = os.environ.get("WETGRAN_LMP", "")
-HAVE_LMP = bool(LMP) and os.path.exists(LMP)
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-ENV.pop("LAMMPS_PLUGIN_PATH", None)
 
 COLUMNS = ["state", "branch", "P_star", "e", "z", "z_c", "z_d", "z_plus", "z_minus",
            "equilibrium", "steps", "wall_s"]
@@ -222,11 +214,6 @@ class Seeds(unittest.TestCase):
 # 32 grains, P* = 1, 1.78 and back to 1 (3 stages)
 SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "1.7782794100389228", "--no-figures",
          "--dumps", "none"]
-
-
-def run_driver(args, **kw):
-    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
-                          capture_output=True, text=True, **kw)
 
 
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")

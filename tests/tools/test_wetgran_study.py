@@ -1,16 +1,19 @@
 #!/usr/bin/python3
-"""tools/wetgran_study.py and examples/study: the sample-name parser and the stage program
-(no LAMMPS); with WETGRAN_LMP (build/lmp): the polydisperse sampler against the d^-3 law
-(Kolmogorov-Smirnov) and on 1 and 2 ranks, short studies (32 grains, 3-6 stages:
-isotropic, isotropic with drying, oedometric) whose tables must be consistent (z = z_c +
-z_d, z_c = z_+ + z_- + z_0, e from the cell volume and the grain volume of the dump, the
-measured stress equal to the target within the tolerance of compute wetgran/equilibrium at
-every state, the pair dump against the coordination numbers), and resumption after a kill
-and after --stop-after, whose final tables must equal that of the uninterrupted run."""
+"""tools/wetgran_study.py and examples/study: the sample-name parser, the stage program
+and the stiffness schedule (no LAMMPS); with WETGRAN_LMP (build/lmp): the polydisperse
+sampler against the d^-3 law (Kolmogorov-Smirnov) and on 1 and 2 ranks, the --kappa
+schedule of a polydisperse sample with d_max = 3 d_min against the one computed here from
+the grains' diameters, short studies (32 grains, 3-6 stages: isotropic, isotropic with
+drying, oedometric) whose tables are checked against the dumps of every state (the counts
+of each class of interaction in the pairs dump, the pair stress from the dumped normal
+forces and branch vectors, e from the cell and the grain volumes) and whose logs show the
+physical stiffness in every pair_coeff, and resumption after a kill and after
+--stop-after, whose final tables must equal that of the uninterrupted run."""
 
 import csv
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -21,47 +24,22 @@ import unittest
 
 import numpy as np
 
-SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
-                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-TOOLS = os.path.join(SOURCE, "tools")
-STUDY = os.path.join(SOURCE, "examples", "study")
-DRIVER = os.path.join(TOOLS, "wetgran_study.py")
-sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_runs import (DRIVER, ENV, HAVE_LMP, LMP, STUDY, read_dump,  # noqa: E402
+                        read_table, run_driver)
 
 import wetgran_study as ws  # noqa: E402
+import wetgran_lammps as wl  # noqa: E402
+import wetgran_state  # noqa: E402
 
-LMP = os.environ.get("WETGRAN_LMP", "")
-HAVE_LMP = bool(LMP) and os.path.exists(LMP)
 MPIRUN = shutil.which("mpirun")
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
-ENV.pop("LAMMPS_PLUGIN_PATH", None)
 
 # the short sample: 4 x 2^3 = 32 grains, P* = 1, 1.78, 3.16 and back (5 stages); the
 # first stage does the collapse, all stages reach equilibrium in a few thousand steps
 SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "3.1622776601683795", "--no-figures"]
 TOL_STRESS = 1e-4        # default stress tolerance of compute wetgran/equilibrium
-
-
-def run_driver(args, **kw):
-    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
-                          capture_output=True, text=True, **kw)
-
-
-def read_table(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
-def read_dump(path):
-    """(columns, rows as float arrays) of the single snapshot of a LAMMPS text dump."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    head = next(i for i, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: BONDS")))
-    n = int(lines[lines.index(next(l for l in lines if l.startswith("ITEM: NUMBER OF"))) + 1])
-    cols = lines[head].split()[2:]
-    data = np.array([[float(v) for v in l.split()] for l in lines[head + 1:head + 1 + n]])
-    return cols, data.reshape(n, len(cols))
+# the material (MODEL.md 1): glass beads and water
+E_GLASS, NU_GLASS, GAMMA, D_MIN, KN_D = 70e9, 0.3, 0.0727, 1.18e-4, 4e11
 
 
 class Names(unittest.TestCase):
@@ -172,31 +150,46 @@ class Program(unittest.TestCase):
         self.assertEqual(set(ws.stiffness(stages, 0.01, 0)), {1.0})
 
     def test_kappa_schedule(self):
-        # reference glass beads and water (MODEL 1): E~ = E/(1 - nu^2), F_0 = pi d Gamma,
-        # P_unit = F_0/d^2; kappa_1 = (E_factor E~ / max(P, P_unit))^(2/3) of each stage,
-        # with P the largest pressure so far, is 1000, unless the physical stiffness gives
-        # less (the factor stays <= 1)
-        etilde, punit = 70e9 / (1 - 0.3 ** 2), math.pi * 0.0727 / 1.18e-4
-        stages = ws.build_program(1e-3, 1e4) + ws.build_program(1e-3, 1e2)
-        sample = ws.parse_name("F30V1Vm3")
-        f = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(sample, {}, 1000))
-        peak = np.maximum.accumulate([s["P_star"] for s in stages])
-        for factor, q in zip(f, peak):
-            k1 = (factor * etilde / (max(q, 1.0) * punit)) ** (2 / 3)
-            if factor < 1:
-                self.assertAlmostEqual(k1 / 1000, 1.0, places=12)
-            else:
-                self.assertLessEqual(k1, 1000 * (1 + 1e-12))
-        self.assertEqual(f[0], f[12])                          # P* <= 1: F_1 = F_0
-        self.assertLess(f[0], 1e-3)
-        self.assertEqual(f[-1], 1.0)                           # reloading after 1e4: physical
-        # E softer by 2: the same kappa needs a factor 2 larger
-        g = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(sample, {"E": "35e9"}, 1000))
-        self.assertAlmostEqual(g[0] / f[0], 2.0, places=12)
-        # RPR samples, linear contacts: kappa_1 = K_N/(d max(P, P_unit)), K_N = 4e11 d
-        rpr = ws.parse_name("F30R2V1Vm3")
-        h = ws.stiffness(stages, 0.01, 32, 1000, ws.kappa_unit(rpr, {}, 1000))
-        self.assertAlmostEqual(h[0] * 4e11 / punit, 1000, places=9)
+        # factor = min(1, kappa_unit max(P*_peak, 1)), P*_peak the largest P* so far: with
+        # kappa_unit 1e-4, 1e-4 up to P* = 1, then 10^(k/4) 1e-4, 1 from P* = 1e4 on, and 1
+        # on the way down; with 1e-5, 0.1 at P* = 1e4 and 0.1 on the way down
+        stages = ws.build_program(1e-3, 1e4)
+        k = [round(4 * math.log10(s["P_star"])) for s in stages]
+        f = ws.stiffness(stages, 0.01, 32, 1000, 1e-4)
+        self.assertEqual(f[:13], [1e-4] * 13)                 # P* = 1e-3 ... 1
+        self.assertAlmostEqual(f[k.index(8)], 1e-2, places=15)  # P* = 100
+        self.assertEqual(f[28:], [1.0] * 29)                  # P* = 1e4 and down
+        g = ws.stiffness(stages, 0.01, 32, 1000, 1e-5)
+        self.assertAlmostEqual(g[28], 0.1, places=14)
+        self.assertEqual(g[28:], [g[28]] * 29)
+        # kappa_unit of a monodisperse specimen: P_unit = pi Gamma/d, <d> = d; Hertz
+        # kappa^(3/2) P_unit/E~, linear kappa P_unit/(K_N/d)
+        scales = {"P_unit": str(math.pi * GAMMA / D_MIN), "d_mean": str(D_MIN)}
+        self.assertAlmostEqual(ws.kappa_unit(scales, False, {}, 1000) /
+                               (1000 ** 1.5 * math.pi * GAMMA / D_MIN /
+                                (E_GLASS / (1 - NU_GLASS ** 2))), 1, places=12)
+        self.assertAlmostEqual(ws.kappa_unit(scales, True, {}, 1000) /
+                               (1000 * math.pi * GAMMA / D_MIN / KN_D), 1, places=12)
+        # --var E: E~ twice as large, the factor half
+        self.assertAlmostEqual(ws.kappa_unit(scales, False, {"E": "140e9"}, 1000) /
+                               ws.kappa_unit(scales, False, {}, 1000), 0.5, places=12)
+
+
+class StateRow(unittest.TestCase):
+    def test_state_lmp_is_the_table(self):
+        # the header and the value line of examples/study/state.lmp are those of the table
+        lines, a, b = wetgran_state.current()
+        self.assertEqual(lines[a:b + 1], wetgran_state.block())
+        header = re.search(r"print '([^']*)' file", lines[a + 2]).group(1).split(",")
+        values = re.search(r'^print "([^"]*)" append', lines[a + 3]).group(1)
+        self.assertEqual(header, [n for n, _ in wetgran_state.COLUMNS])
+        self.assertEqual(len(header), len(set(header)))
+        self.assertEqual(values.count(","), len(header) - 1)
+        # each column is documented (examples/study/README.md, the columns of states.csv)
+        with open(os.path.join(STUDY, "README.md")) as f:
+            readme = f.read()
+        for name in header:
+            self.assertIn(f"`{name}`", readme, name)
 
 
 # ------------------------------------------------------------------ with LAMMPS
@@ -256,13 +249,11 @@ class Sampler(unittest.TestCase):
             script = os.path.join(cls.tmp.name, "in.sampler")
             with open(script, "w") as f:
                 f.write(SAMPLER_INPUT.format(study=STUDY, dump=dump))
-            cmd = [LMP, "-in", script, "-var", "cells", "10", "-var", "poly", "1",
-                   "-log", "none", "-screen", "none"]
-            if nprocs > 1:
-                cmd = [MPIRUN, "-np", str(nprocs)] + cmd
-            subprocess.run(cmd, env=ENV, check=True, cwd=cls.tmp.name)
+            wl.run(wl.command(LMP, script, {"cells": 10, "poly": 1}, log="none",
+                              screen="none", nocite=False, np=nprocs, mpirun=MPIRUN),
+                   cwd=cls.tmp.name, env=ENV, label="the sampler")
             cls.dumps[nprocs] = dump
-        cols, data = read_dump(cls.dumps[1])
+        cols, data, _ = read_dump(cls.dumps[1])
         cls.ids = data[:, cols.index("id")].astype(int)
         cls.d = 2 * data[:, cols.index("radius")]
         cls.mass = data[:, cols.index("mass")]
@@ -313,8 +304,12 @@ class Sampler(unittest.TestCase):
             self.assertEqual(a.read(), b.read())
 
 
+def minimum_image(d, box):
+    return d - box * np.round(d / box)
+
+
 def check_table(test, out):
-    """The consistency checks of a study folder; returns the rows."""
+    """Every state of a study folder against its dumps; returns the rows."""
     with open(os.path.join(out, "scales.csv")) as f:
         scales = next(csv.DictReader(f))
     f0, punit = float(scales["F0"]), float(scales["P_unit"])
@@ -322,52 +317,125 @@ def check_table(test, out):
     for r in rows:
         n = int(r["state"])
         label = f"{out} state {n}"
-        cols, grains = read_dump(os.path.join(out, "stages", f"{n:03d}.grains.dump"))
-        radius = grains[:, cols.index("radius")]
+        gcols, grains, box = read_dump(os.path.join(out, "stages", f"{n:03d}.grains.dump"))
+        radius = grains[:, gcols.index("radius")]
         vgrains = np.sum(4 / 3 * math.pi * radius ** 3)
         dmean = 2 * radius.mean()
+        n_grains = len(radius)
         num = {k: float(v) for k, v in r.items() if k != "branch"}
         test.assertEqual(r["equilibrium"], "1", label)
-        # void ratio from the cell volume and the grain volume (radii of the dump: %.8g)
-        test.assertAlmostEqual(num["vol"] / (num["Lx"] * num["Ly"] * num["Lz"]), 1, places=8)
-        test.assertAlmostEqual((num["vol"] / vgrains - 1) / num["e"], 1, delta=1e-6, msg=label)
-        test.assertAlmostEqual(num["Phi"], vgrains / num["vol"], delta=1e-6 * num["Phi"])
-        # coordination numbers (printed with 10 digits): each is 2 x (a count) / N
-        n_grains = len(radius)
-        test.assertAlmostEqual(num["z"], num["z_c"] + num["z_d"], delta=1e-8, msg=label)
-        test.assertAlmostEqual(num["z_c"], num["z_plus"] + num["z_minus"] + num["z_zero"],
-                               delta=1e-8, msg=label)
-        for k in ("z", "z_c", "z_d", "z_plus", "z_minus", "z_zero"):
-            count = num[k] * n_grains / 2
-            test.assertAlmostEqual(count, round(count), delta=1e-6, msg=f"{label} {k}")
-        # the stress of every controlled axis equals the target within the tolerance of
-        # compute wetgran/equilibrium: |sigma - P| < 1e-4 F_1/<d>^2, F_1 = max(F_0, P <d>^2)
+        # the cell of the dump; void ratio and solid fraction from the grain volume of the
+        # dump (radii printed %.8g)
+        vol = float(np.prod(box))
+        np.testing.assert_allclose([num["Lx"], num["Ly"], num["Lz"]], box, rtol=1e-7)
+        test.assertAlmostEqual(num["vol"] / vol, 1, delta=1e-7)
+        test.assertAlmostEqual((vol / vgrains - 1) / num["e"], 1, delta=1e-6, msg=label)
+        test.assertAlmostEqual(num["Phi"], vgrains / vol, delta=1e-6 * num["Phi"])
+        # the coordination numbers: 2 x the interactions of each class in the pairs dump / N
+        # (contacts gap <= 0: compressive F_N > 0, tensile F_N < 0, zero-force F_N = 0;
+        # distant pairs with a bridge)
+        cols, pairs, _ = read_dump(os.path.join(out, "stages", f"{n:03d}.pairs.dump"))
+        gap, bridge = pairs[:, cols.index("c_gap")], pairs[:, cols.index("c_bridge")]
+        fn = pairs[:, cols.index("c_fn")]
+        contact, distant = gap <= 0, (gap > 0) & (bridge > 0)
+        counts = {"z": contact | distant, "z_c": contact, "z_d": distant,
+                  "z_plus": contact & (fn > 0), "z_minus": contact & (fn < 0),
+                  "z_zero": contact & (fn == 0)}
+        for k, mask in counts.items():
+            test.assertAlmostEqual(num[k], 2 * np.count_nonzero(mask) / n_grains, delta=1e-9,
+                                   msg=f"{label} {k}")
+        test.assertGreater(np.count_nonzero(contact & (fn > 0)), 0, label)
+        if num["dry"]:
+            test.assertEqual(np.count_nonzero(bridge), 0)
+            test.assertEqual(num["p_cap_kPa"], 0)
+        else:
+            test.assertGreater(np.count_nonzero(contact & (fn < 0)) +
+                               np.count_nonzero(distant), 0, label)
+        # the pair stress from the dumped normal forces and the branch vectors between the
+        # grain centres of the grains dump (minimum image): sigma = (1/V) sum F_N l l/|l|,
+        # compression positive; the tangential forces (not dumped) are normal to l and add
+        # nothing to the trace
+        index = {int(i): k for k, i in enumerate(grains[:, gcols.index("id")])}
+        pos = grains[:, [gcols.index(a) for a in "xyz"]]
+        i = [index[int(a)] for a in pairs[:, cols.index("c_id1")]]
+        j = [index[int(b)] for b in pairs[:, cols.index("c_id2")]]
+        branch = minimum_image(pos[j] - pos[i], box)
+        length = np.linalg.norm(branch, axis=1)
+        np.testing.assert_allclose(length - radius[i] - radius[j], gap,
+                                   atol=1e-6 * dmean, err_msg=label)
+        sigma = {part: np.einsum("k,ka,kb->ab", fn[m] / length[m], branch[m], branch[m]) / vol
+                 for part, m in (("contacts", contact), ("distant", ~contact))}
+        scale = np.sum(np.abs(fn) * length) / (3 * vol)       # no cancellation
+        for part in ("contacts", "distant"):
+            test.assertAlmostEqual(1000 * num[f"p_{part}_kPa"], np.trace(sigma[part]) / 3,
+                                   delta=1e-6 * scale, msg=f"{label} p_{part}")
+        test.assertLess(abs(1000 * num["p_tangential_kPa"]), 1e-6 * scale, label)
+        # xx: the normal part (the row's xx parts less the tangential one)
+        test.assertAlmostEqual(
+            1000 * (num["xx_contacts_kPa"] + num["xx_distant_kPa"] - num["xx_tangential_kPa"]),
+            sigma["contacts"][0, 0] + sigma["distant"][0, 0], delta=1e-6 * scale, msg=label)
+        pressure = np.trace(sigma["contacts"] + sigma["distant"]) / 3
+        # the measured mean stress (fix wetgran/cell: with the kinetic part, negligible in
+        # equilibrium) is the pair stress of the dumps
+        test.assertAlmostEqual(1000 * num["P_kPa"], pressure, delta=1e-3 * abs(pressure))
+        # an isotropic state: the pair stress of the dumps at the target within the
+        # tolerance of compute wetgran/equilibrium, |P - P*P_unit| < 1e-4 F_1/<d>^2 with
+        # F_1 = max(F_0, P <d>^2) (each axis within it, so their mean)
         target = num["P_star"] * punit
         f1 = max(f0, target * dmean ** 2)
         test.assertAlmostEqual(num["F1"] / f1, 1, places=6, msg=label)
-        axes = ["sxx_kPa"] if num["oedometric"] else ["sxx_kPa", "syy_kPa", "szz_kPa"]
-        for axis in axes:
-            test.assertLess(abs(1000 * num[axis] - target), TOL_STRESS * f1 / dmean ** 2,
-                            f"{label} {axis}")
-        test.assertAlmostEqual(num["sigma1_star"] / (num["sxx_kPa"] * 1000 / punit), 1,
-                               delta=1e-8)
-        # the pair dump holds exactly the interactions counted by compute wetgran/contacts
-        cols, pairs = read_dump(os.path.join(out, "stages", f"{n:03d}.pairs.dump"))
-        gap, bridge = pairs[:, cols.index("c_gap")], pairs[:, cols.index("c_bridge")]
-        test.assertEqual(np.count_nonzero(gap <= 0), round(num["z_c"] * n_grains / 2), label)
-        test.assertEqual(np.count_nonzero((gap > 0) & (bridge > 0)),
-                         round(num["z_d"] * n_grains / 2), label)
-        if num["dry"]:
-            test.assertEqual(num["z_d"], 0)
-            test.assertEqual(np.count_nonzero(bridge), 0)
-            test.assertEqual(num["p_cap_kPa"], 0)
-        # stress splits add up (pair virial: the measured stress less its kinetic part)
-        test.assertAlmostEqual(num["p_contacts_kPa"] + num["p_distant_kPa"],
-                               num["p_cap_kPa"] + num["p_elastic_kPa"] + num["p_viscous_kPa"]
-                               + num["p_tangential_kPa"], delta=1e-6 * abs(num["P_kPa"]))
-        test.assertAlmostEqual(num["p_contacts_kPa"] + num["p_distant_kPa"], num["P_kPa"],
-                               delta=1e-3 * abs(num["P_kPa"]))
+        if not num["oedometric"]:
+            test.assertLess(abs(pressure - target), TOL_STRESS * f1 / dmean ** 2 +
+                            1e-6 * scale, label)
     return rows
+
+
+def show_factors(args):
+    """The E factors of the stages of --show."""
+    done = run_driver(args + ["--show"])
+    if done.returncode != 0:
+        raise AssertionError(done.stdout + done.stderr)
+    return [float(l.split("E factor")[1].split()[0]) for l in done.stdout.splitlines()
+            if "E factor" in l]
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class KappaSchedule(unittest.TestCase):
+    """--kappa on a polydisperse sample with d_max = 3 d_min (--var dratio=3): the factors
+    from the 32 diameters of the specimen (diameters.lmp from the IDs, uniform_of_id) and
+    the definitions, kappa_1 = (factor E~/max(P, P_unit))^(2/3) (Hertz) or factor K_N/(<d>
+    max(P, P_unit)) (linear) equal to kappa at the largest P so far, P_unit = F_0/<d^2>,
+    F_0 = pi Gamma <d> (theta = 0)."""
+    KAPPA = 1000.0
+    PEAKS = [10 ** (k / 4) for k in range(-12, 5)] + [10.0] * 16    # 1e-3 ... 10 and down
+
+    def expected(self, linear):
+        u = np.array([uniform_of_id(i) for i in range(1, 33)])
+        d = D_MIN * (1 - u * (1 - 1 / 3 ** 2)) ** -0.5
+        punit = math.pi * GAMMA * d.mean() / np.mean(d ** 2)
+        if linear:
+            unit = self.KAPPA * punit * d.mean() / (KN_D * D_MIN)
+        else:
+            unit = self.KAPPA ** 1.5 * punit / (E_GLASS / (1 - NU_GLASS ** 2))
+        return [min(1.0, unit * max(p, 1.0)) for p in self.PEAKS], d
+
+    def check(self, name, linear):
+        want, d = self.expected(linear)
+        got = show_factors([name, "--cells", "2", "--pmax", "10", "--kappa",
+                            f"{self.KAPPA:g}", "--var", "dratio=3"])
+        self.assertEqual(len(got), len(want))
+        np.testing.assert_allclose(got, want, rtol=1e-5)        # --show prints %g
+        # the moments of the law with d_max = 2 d_min (<d> = 4/3 d, <d^2> = 8/3 ln 2 d^2)
+        # give another P_unit, by far more than the tolerance
+        law2 = math.pi * GAMMA * (4 / 3) / ((8 / 3) * math.log(2) * D_MIN)
+        punit = math.pi * GAMMA * d.mean() / np.mean(d ** 2)
+        self.assertGreater(abs(law2 / punit - 1), 100 * 1e-5)
+
+    def test_hertz(self):
+        self.check("PoV1Vm3", linear=False)
+
+    def test_linear(self):
+        self.check("PoR2V1Vm3", linear=True)
 
 
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
@@ -401,8 +469,15 @@ class ShortStudy(unittest.TestCase):
         self.assertEqual([r["branch"] for r in rows], ["loading"] * 3 + ["unloading"] * 2)
         np.testing.assert_allclose([float(r["P_star"]) for r in rows],
                                    [1, 10 ** 0.25, 10 ** 0.5, 10 ** 0.25, 1], rtol=1e-9)
-        # --preset thesis (the default): the physical stiffness at every stage
-        self.assertTrue(all(r["E_factor"] == "1" for r in rows))
+        # --preset thesis (the default): the physical stiffness in every stage, the
+        # preparation (stage 0) included: each pair_coeff that LAMMPS executed (the echoed
+        # lines of the logs) has E = 70 GPa
+        for n in range(0, 6):
+            with open(os.path.join(self.base, "stages", f"{n:03d}.log")) as f:
+                executed = [l.split() for l in f if l.startswith("pair_coeff") and "$" not in l]
+            self.assertGreaterEqual(len(executed), 2 if n == 0 else 1, n)
+            for words in executed:
+                self.assertEqual(float(words[words.index("E") + 1]), E_GLASS, (n, words))
         e = [float(r["e"]) for r in rows]
         self.assertLess(e[2], e[0])
         for name in ("compression.png", "coordination.png"):

@@ -1,0 +1,52 @@
+"""Shared by the tests of tools/wetgran_study.py and tools/wetgran_ensemble.py: where the
+sources and the LAMMPS are, the environment of a LAMMPS run, the driver run as a command,
+and the readers of its tables and dumps."""
+
+import csv
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
+                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+TOOLS = os.path.join(SOURCE, "tools")
+STUDY = os.path.join(SOURCE, "examples", "study")
+DRIVER = os.path.join(TOOLS, "wetgran_study.py")
+sys.path.insert(0, TOOLS)
+
+import wetgran_lammps as wl  # noqa: E402
+
+LMP = os.environ.get("WETGRAN_LMP", "")
+HAVE_LMP = bool(LMP) and os.path.exists(LMP)
+# the Open MPI permissions of wetgran_lammps, more ranks than cores, no plugin autoload
+ENV = wl.environment(OMPI_MCA_rmaps_base_oversubscribe="1", LAMMPS_PLUGIN_PATH=None)
+
+
+def run_driver(args, **kw):
+    """tools/wetgran_study.py ARGS --lmp LMP, its output captured."""
+    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
+                          capture_output=True, text=True, **kw)
+
+
+def read_table(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def read_dump(path):
+    """(columns, rows as float arrays, box lengths) of the single snapshot of a LAMMPS text
+    dump."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    head = next(i for i, l in enumerate(lines) if l.startswith(("ITEM: ATOMS", "ITEM: BONDS")))
+    n = int(lines[lines.index(next(l for l in lines if l.startswith("ITEM: NUMBER OF"))) + 1])
+    cols = lines[head].split()[2:]
+    data = np.array([[float(v) for v in l.split()] for l in lines[head + 1:head + 1 + n]])
+    box = None
+    for i, l in enumerate(lines):
+        if l.startswith("ITEM: BOX BOUNDS"):
+            box = np.array([float(b) - float(a) for a, b in
+                            (lines[i + k].split()[:2] for k in (1, 2, 3))])
+    return cols, data.reshape(n, len(cols)), box
