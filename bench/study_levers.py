@@ -44,8 +44,8 @@ sys.path.insert(0, os.path.join(SOURCE, "tools"))
 import wetgran_ensemble as we  # noqa: E402
 SAMPLE = "F30V1Vm3"
 
-# the settings of tools/wetgran_study.py before the levers, written out in full
-OLD = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0",
+# E/100 up to P* = 32 and a time step fixed per stage, written out in full
+SOFT_FIXED_DT = ["--preset", "damped", "--soft", "0.01", "--pswitch", "32", "--kappa", "0",
        "--dtauto", "0", "--dtoverlap", "0.01", "--dtfrac", "0.25", "--tvisc", "1e-3",
        "--check", "100"]
 # the reference (--preset damped: physical stiffness in the stages, background damping from
@@ -67,8 +67,8 @@ def with_option(options, key, value):
 # name: (driver options, what the configuration changes); "reference" is the one the errors
 # are measured against
 CONFIGS = {
-    "old_default": (OLD, "E/100 up to P* = 32 then physical, dt fixed per stage (0.25 of the "
-                         "critical step at overlap 0.01 d): the driver's settings before"),
+    "soft_fixed_dt": (SOFT_FIXED_DT, "E/100 up to P* = 32 then physical, dt fixed per stage "
+                                     "(0.25 of the critical step at overlap 0.01 d)"),
     "reference": (PUBLICATION, "--preset damped: physical E at every stage, dt = 0.25 of "
                                "the stiffest contact's critical step (fix wetgran/timestep "
                                "every 100 steps, floor 1e-5 d)"),
@@ -80,12 +80,12 @@ CONFIGS = {
     "reference_slow_ramp": (PUBLICATION + ["--var", "erate=2", "--var", "rampsteps=20000"],
                             "reference, the prepared specimen stiffened by factors of 2 "
                             "over 20000 steps each (instead of 10 over 2000)"),
-    "quick": (QUICK, "--preset quick: old default with the dt of the stiffest contact (floor "
-                     "1e-4 d)"),
+    "quick": (QUICK, "--preset quick: soft_fixed_dt with the dt of the stiffest contact "
+                     "(floor 1e-4 d)"),
     "quick_null": (with_option(QUICK, "--dtfrac", "0.24"), "quick with dt 4 % smaller"),
     "soft_0.1": (with_option(PUBLICATION, "--soft", "0.1"),
                  "E/10 up to P* = 32 then physical, auto dt"),
-    "kappa_1000": (with_option(OLD, "--kappa", "1000"),
+    "kappa_1000": (with_option(SOFT_FIXED_DT, "--kappa", "1000"),
                    "stiffness schedule kappa_1 >= 1000 (E/1260 for P* <= 1), dt fixed per stage"),
     "kappa_1000_auto": (with_option(QUICK, "--kappa", "1000"), "kappa_1 >= 1000 + auto dt"),
     "kappa_1000_auto_null": (with_option(with_option(QUICK, "--kappa", "1000"), "--dtfrac", "0.24"),
@@ -98,7 +98,7 @@ CONFIGS = {
     "quick_check_1000": (with_option(QUICK, "--check", "1000"),
                          "quick, equilibrium checked every 1000 steps"),
 }
-FIRST = "old_default"    # its stage 0 is the specimen of all the others
+FIRST = "soft_fixed_dt"    # its stage 0 is the specimen of all the others
 
 
 def run_driver(args, out, options):

@@ -46,7 +46,8 @@ largest P* so far is at most --pswitch (32). Polydisperse samples use the Soulie
 law (the thesis, 3.2.2.3; --var law=maugis for the other).
 The time step is 0.25 (--dtfrac) of the critical step of the stiffest contact present, reset
 every 100 steps (--dtauto, fix wetgran/timestep); --dtauto 0 fixes it per stage at the
-critical step of the overlap --dtoverlap.
+critical step of the overlap --dtoverlap (the one overlap of the time step: the pair's
+check and the fix's floor).
 
 Each stage runs LAMMPS once (mpirun -np K when --np K > 1), from the restart file of the
 previous stage, and is completed when its restart file, dumps and table row have been
@@ -949,8 +950,8 @@ def parser():
                     help="the physical stiffness from the first P* above this (32)")
     ap.add_argument("--kappa", type=float,
                     help="stiffness level schedule: the smallest E (K_N) factor <= 1 that keeps "
-                         "kappa_1 >= KAPPA at the largest P* so far (0, the default: --soft/"
-                         "--pswitch)")
+                         "kappa_1 >= KAPPA at the largest P* so far, from the specimen's "
+                         "P_unit and <d> (0, the default: --soft/--pswitch)")
     ap.add_argument("--prep-soft", type=float,
                     help="stiffness factor of the preparation, at most that of stage 1 "
                          "(thesis 1; damped, quick 0.01)")
@@ -960,8 +961,8 @@ def parser():
                          "critical step of the stiffest contact present; 0: dtfrac x the "
                          "critical step at overlap --dtoverlap, fixed per stage")
     ap.add_argument("--dtoverlap", type=float,
-                    help="overlap/d of the pair's time step check (dtcheck) and the floor of "
-                         "fix wetgran/timestep (thesis, damped 1e-5; quick 1e-4)")
+                    help="overlap/d of the time step: the pair's time step check and the "
+                         "floor of fix wetgran/timestep (thesis, damped 1e-5; quick 1e-4)")
     ap.add_argument("--tvisc", type=float,
                     help="background damping time (s) of fix viscous in the aggregation's "
                          "last phase and in every stage (1e-3; with --quench only once the "

@@ -399,6 +399,67 @@ def show_factors(args):
             if "E factor" in l]
 
 
+PAIR_INPUT = """units si
+atom_style sphere
+include {study}/material.lmp
+include {study}/sample.lmp
+region box block 0 1e-3 0 1e-3 0 1e-3
+create_box 1 box
+pair_style wetgran
+variable kfac equal 0.5
+include {study}/pair.lmp
+"""
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class PairCoeff(unittest.TestCase):
+    """examples/study/pair.lmp: the pair_coeff that LAMMPS executes (the echoed line) for
+    each sample kind against the one written here from the material (MODEL.md 1), the
+    stiffness factor 0.5 and the sample variables."""
+
+    def expected(self, rpr, dry, poly):
+        d, mur = D_MIN, 0.02
+        if rpr:
+            kn = 0.5 * KN_D * d
+            words = ["normal", "linear", "kn", kn, "damping", 0.98, "friction", 0.3,
+                     "rolling", mur * d, "k", 0.025 * kn * d ** 2,
+                     "pivoting", mur * d, "k", 0.025 * kn * d ** 2]
+        else:
+            words = ["normal", "hertz", "E", 0.5 * E_GLASS, "nu", NU_GLASS, "damping", 0.98,
+                     "friction", 0.3]
+        if dry:
+            return words + ["capillary", "none"]
+        return words + ["capillary", "soulie" if poly else "maugis", "gamma", GAMMA, "theta", 0,
+                        "volume", 1e-3 * d ** 3] + (["scaled", d / 2] if poly else
+                                                    ["creation", 0])
+
+    def test_each_kind(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            script = os.path.join(tmp, "in.pair")
+            with open(script, "w") as f:
+                f.write(PAIR_INPUT.format(study=STUDY))
+            for rpr in (0, 1):
+                for dry in (0, 1):
+                    for poly in (0, 1):
+                        log = os.path.join(tmp, f"log.{rpr}{dry}{poly}")
+                        wl.run(wl.command(LMP, script, {"rpr": rpr, "dry": dry, "poly": poly},
+                                          log=log, screen="none"), cwd=tmp, env=ENV)
+                        with open(log) as f:
+                            executed = [l.split()[3:] for l in f
+                                        if l.startswith("pair_coeff * * ") and "$" not in l]
+                        want = self.expected(rpr, dry, poly)
+                        label = f"rpr {rpr} dry {dry} poly {poly}: {executed}"
+                        self.assertEqual(len(executed), 1, label)
+                        got = executed[0]
+                        self.assertEqual(len(got), len(want), label)
+                        for g, w in zip(got, want):
+                            if isinstance(w, str):
+                                self.assertEqual(g, w, label)
+                            else:
+                                self.assertAlmostEqual(float(g), w, delta=1e-12 * abs(w),
+                                                       msg=label)
+
+
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
 class KappaSchedule(unittest.TestCase):
     """--kappa on a polydisperse sample with d_max = 3 d_min (--var dratio=3): the factors
