@@ -142,28 +142,13 @@ def callgrind_instructions(lmp, scene, model, steps, tmpdir):
 
 
 def snapshot(lmp, tmpdir):
-    """Copy lmp and the liblammps.so.0 it loads into tmpdir, so that one benchmark uses one
-    build even if build/ is rebuilt meanwhile (lmp has a RUNPATH, so LD_LIBRARY_PATH wins).
-    Returns the path of the copied lmp."""
-    lib = os.path.join(os.path.dirname(lmp), "liblammps.so.0")
-    for attempt in range(RETRY_TRIES):
-        try:
-            dst = os.path.join(tmpdir, "lmp")
-            shutil.copy2(lmp, dst)
-            if os.path.isfile(lib):
-                shutil.copy2(lib, os.path.join(tmpdir, "liblammps.so.0"))
-                ENV["LD_LIBRARY_PATH"] = tmpdir + (
-                    ":" + os.environ["LD_LIBRARY_PATH"] if os.environ.get("LD_LIBRARY_PATH") else "")
-            check = subprocess.run([dst, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                   universal_newlines=True, env=ENV)
-            if check.returncode == 0 and "Large-scale Atomic/Molecular" in check.stdout:
-                return dst
-            why = check.stdout.strip()[-200:]
-        except OSError as e:
-            why = str(e)
-        print("  cannot snapshot %s (%s); retrying in %d s" % (lmp, why, RETRY_WAIT_S), flush=True)
-        time.sleep(RETRY_WAIT_S)
-    sys.exit("no working LAMMPS binary at %s" % lmp)
+    """The copy of lmp (and its liblammps.so.0) in tmpdir that the benchmark runs, so that
+    it uses one build even if build/ is rebuilt meanwhile (wetgran_lammps.snapshot; ENV gets
+    the LD_LIBRARY_PATH)."""
+    try:
+        return wl.snapshot(lmp, tmpdir, ENV, tries=RETRY_TRIES, wait=RETRY_WAIT_S)
+    except wl.LammpsError as err:
+        sys.exit(str(err))
 
 
 def file_fingerprint(path):

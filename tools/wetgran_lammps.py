@@ -19,6 +19,7 @@ file declares is unknown).
 
 import os
 import re
+import shutil
 import subprocess
 import time
 
@@ -331,6 +332,38 @@ class Child:
                 proc.wait(timeout=wait)
             except (ProcessLookupError, subprocess.TimeoutExpired):
                 proc.kill()
+
+
+def snapshot(lmp, folder, env, expect="Large-scale Atomic/Molecular", tries=10, wait=30):
+    """Copies lmp and the liblammps.so.0 beside it into folder and puts folder first on
+    env's LD_LIBRARY_PATH (it wins over lmp's RUNPATH), so that a benchmark uses one build
+    even if build/ is rebuilt meanwhile; the copied lmp once `lmp -h` succeeds and names
+    `expect`, trying `tries` times `wait` s apart (the binary may be missing for a moment
+    while it is rebuilt); LammpsError after that."""
+    lib = os.path.join(os.path.dirname(lmp), "liblammps.so.0")
+    os.makedirs(folder, exist_ok=True)
+    dst = os.path.join(folder, "lmp")
+    why = ""
+    for attempt in range(tries):
+        try:
+            shutil.copy2(lmp, dst)
+            if os.path.isfile(lib):
+                shutil.copy2(lib, os.path.join(folder, "liblammps.so.0"))
+                if not env.get("LD_LIBRARY_PATH", "").startswith(folder + ":") and \
+                        env.get("LD_LIBRARY_PATH") != folder:
+                    env["LD_LIBRARY_PATH"] = folder + (
+                        ":" + env["LD_LIBRARY_PATH"] if env.get("LD_LIBRARY_PATH") else "")
+            check = subprocess.run([dst, "-h"], stdout=subprocess.PIPE,
+                                   stderr=subprocess.STDOUT, text=True, env=env)
+            if check.returncode == 0 and expect in check.stdout:
+                return dst
+            why = check.stdout.strip()[-200:]
+        except OSError as err:
+            why = str(err)
+        if attempt + 1 < tries:
+            print(f"  cannot snapshot {lmp} ({why}); retrying in {wait} s", flush=True)
+            time.sleep(wait)
+    raise LammpsError(f"no working LAMMPS with '{expect}' at {lmp} ({why})")
 
 
 def run(cmd, cwd=None, env=None, log=None, label="LAMMPS", check=True):

@@ -78,7 +78,6 @@ import os
 import re
 import shutil
 import signal
-import subprocess
 import sys
 import time
 

@@ -57,29 +57,16 @@ RETRY_TRIES = 10
 
 
 def snapshot(lmp, workdir, env):
-    """Copy lmp and its liblammps.so.0 into workdir (LD_LIBRARY_PATH wins over the RUNPATH),
-    so that the whole benchmark uses one build even if build/ is rebuilt meanwhile."""
-    lib = os.path.join(os.path.dirname(lmp), "liblammps.so.0")
+    """The copy of lmp (and its liblammps.so.0) in workdir/bin that the benchmark runs, so
+    that it uses one build even if build/ is rebuilt meanwhile (wetgran_lammps.snapshot; env
+    gets the LD_LIBRARY_PATH), and the fingerprint of that library."""
     bindir = os.path.join(workdir, "bin")
-    os.makedirs(bindir, exist_ok=True)
-    for _ in range(RETRY_TRIES):
-        try:
-            dst = os.path.join(bindir, "lmp")
-            shutil.copy2(lmp, dst)
-            if os.path.isfile(lib):
-                shutil.copy2(lib, os.path.join(bindir, "liblammps.so.0"))
-                env["LD_LIBRARY_PATH"] = bindir + (":" + env["LD_LIBRARY_PATH"]
-                                                   if env.get("LD_LIBRARY_PATH") else "")
-            check = subprocess.run([dst, "-h"], stdout=subprocess.PIPE,
-                                   stderr=subprocess.STDOUT, text=True, env=env)
-            if check.returncode == 0 and "wetgran/cell" in check.stdout:
-                return dst, fingerprint(os.path.join(bindir, "liblammps.so.0"))
-            why = check.stdout.strip()[-200:]
-        except OSError as e:
-            why = str(e)
-        print(f"cannot snapshot {lmp} ({why}); retrying in {RETRY_WAIT_S} s", flush=True)
-        time.sleep(RETRY_WAIT_S)
-    raise SystemExit(f"no working LAMMPS with fix wetgran/cell at {lmp}")
+    try:
+        dst = wl.snapshot(lmp, bindir, env, expect="wetgran/cell", tries=RETRY_TRIES,
+                          wait=RETRY_WAIT_S)
+    except wl.LammpsError as err:
+        raise SystemExit(str(err)) from None
+    return dst, fingerprint(os.path.join(bindir, "liblammps.so.0"))
 
 
 def fingerprint(path):

@@ -4,8 +4,10 @@ and the readers of its tables and dumps."""
 
 import csv
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -28,6 +30,20 @@ def run_driver(args, **kw):
     """tools/wetgran_study.py ARGS --lmp LMP, its output captured."""
     return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
                           capture_output=True, text=True, **kw)
+
+
+def kill_when(args, marker, timeout):
+    """Starts tools/wetgran_study.py ARGS --lmp LMP in a session of its own and kills it (and
+    its LAMMPS) with SIGKILL once the file marker exists (or after timeout s, or when it
+    ends)."""
+    proc = subprocess.Popen([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + timeout
+    while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
 
 
 def read_table(path):

@@ -14,18 +14,15 @@ import csv
 import math
 import os
 import random
-import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_runs import DRIVER, ENV, HAVE_LMP, LMP, TOOLS, run_driver  # noqa: E402
+from study_runs import HAVE_LMP, TOOLS, kill_when, run_driver  # noqa: E402
 
 import wetgran_ensemble as we  # noqa: E402
 
@@ -255,16 +252,9 @@ class EnsembleRun(unittest.TestCase):
     def test_resume_after_kill(self):
         self.assertEqual(self.done.returncode, 0)
         out = os.path.join(self.tmp.name, "killed")
-        cmd = [sys.executable, DRIVER, "F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out",
-               out, "--lmp", LMP] + SHORT
-        proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL, start_new_session=True)
         marker = os.path.join(out, "seed1", "stages", "001.row.csv")
-        deadline = time.time() + 300
-        while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.02)
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
+        kill_when(["F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out", out] + SHORT,
+                  marker, 300)
         self.assertTrue(os.path.exists(marker))
         self.assertFalse(os.path.exists(os.path.join(out, "seed3", "states.csv")) and
                          os.path.exists(os.path.join(out, "seed3", "stages", "003.row.csv")))

@@ -15,18 +15,16 @@ import math
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_runs import (DRIVER, ENV, HAVE_LMP, LMP, STUDY, read_dump,  # noqa: E402
-                        read_table, run_driver)
+from study_runs import (DRIVER, ENV, HAVE_LMP, LMP, STUDY, kill_when,  # noqa: E402
+                        read_dump, read_table, run_driver)
 
 import wetgran_study as ws  # noqa: E402
 import wetgran_lammps as wl  # noqa: E402
@@ -586,16 +584,9 @@ class ShortStudy(unittest.TestCase):
     def test_resume_after_kill(self):
         self.assertEqual(self.done.returncode, 0)
         out = os.path.join(self.tmp.name, "killed")
-        cmd = [sys.executable, DRIVER, "F30V1Vm3", "--out", out, "--lmp", LMP] + SHORT
-        proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL, start_new_session=True)
         marker = os.path.join(out, "stages", "001.row.csv")
-        deadline = time.time() + 120
-        while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.02)
-        # stage 2 is running now: kill the driver and its LAMMPS
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
+        # killed (the driver and its LAMMPS) while stage 2 runs
+        kill_when(["F30V1Vm3", "--out", out] + SHORT, marker, 120)
         self.assertTrue(os.path.exists(marker))
         self.assertFalse(os.path.exists(os.path.join(out, "stages", "005.row.csv")))
         again = run_driver(["F30V1Vm3", "--out", out] + SHORT)
