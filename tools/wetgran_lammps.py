@@ -249,9 +249,9 @@ def command(lmp, script, variables=None, log=None, screen=None, echo=None, nocit
 # ------------------------------------------------------------------------------ the outcome
 
 def error_tail(text, lines=ERROR_TAIL_LINES):
-    """The ERROR lines of a LAMMPS output (with the line LAMMPS names after each; not
-    echoed commands that only mention ERROR), the last `lines` of them; the last `lines`
-    lines of the text when it has none."""
+    """The ERROR lines of a LAMMPS output, each with the input line LAMMPS names after it
+    (not the echoed commands that only print the word ERROR), the last `lines` of them; the
+    last `lines` lines of the text when it has none."""
     errors = [l for l in text.splitlines()
               if ("ERROR" in l and not l.lstrip().startswith(("if ", "print", '"print')))
               or l.startswith(("Last command:", "Last input line:"))]

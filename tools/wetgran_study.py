@@ -79,6 +79,7 @@ import re
 import shutil
 import signal
 import sys
+import tempfile
 import time
 
 TOOLS = os.path.dirname(os.path.abspath(__file__))
@@ -440,7 +441,6 @@ class Study:
             if folder and os.path.exists(os.path.join(folder, "scales.csv")):
                 with open(os.path.join(folder, "scales.csv")) as f:
                     return next(csv.DictReader(f))
-        import tempfile
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "scales.csv")
             variables = dict(self.lammps_vars("in.prepare"), only="scales", scales=path)
