@@ -35,6 +35,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import wetgran_lammps as wl  # noqa: E402
 INPUTS = ["scene.lmp", "moments.lmp", "method_cell.lmp", "method_deform.lmp",
           "in.prepare", "in.step"]
 
@@ -55,29 +57,16 @@ RETRY_TRIES = 10
 
 
 def snapshot(lmp, workdir, env):
-    """Copy lmp and its liblammps.so.0 into workdir (LD_LIBRARY_PATH wins over the RUNPATH),
-    so that the whole benchmark uses one build even if build/ is rebuilt meanwhile."""
-    lib = os.path.join(os.path.dirname(lmp), "liblammps.so.0")
+    """The copy of lmp (and its liblammps.so.0) in workdir/bin that the benchmark runs, so
+    that it uses one build even if build/ is rebuilt meanwhile (wetgran_lammps.snapshot; env
+    gets the LD_LIBRARY_PATH), and the fingerprint of that library."""
     bindir = os.path.join(workdir, "bin")
-    os.makedirs(bindir, exist_ok=True)
-    for _ in range(RETRY_TRIES):
-        try:
-            dst = os.path.join(bindir, "lmp")
-            shutil.copy2(lmp, dst)
-            if os.path.isfile(lib):
-                shutil.copy2(lib, os.path.join(bindir, "liblammps.so.0"))
-                env["LD_LIBRARY_PATH"] = bindir + (":" + env["LD_LIBRARY_PATH"]
-                                                   if env.get("LD_LIBRARY_PATH") else "")
-            check = subprocess.run([dst, "-h"], stdout=subprocess.PIPE,
-                                   stderr=subprocess.STDOUT, text=True, env=env)
-            if check.returncode == 0 and "wetgran/cell" in check.stdout:
-                return dst, fingerprint(os.path.join(bindir, "liblammps.so.0"))
-            why = check.stdout.strip()[-200:]
-        except OSError as e:
-            why = str(e)
-        print(f"cannot snapshot {lmp} ({why}); retrying in {RETRY_WAIT_S} s", flush=True)
-        time.sleep(RETRY_WAIT_S)
-    raise SystemExit(f"no working LAMMPS with fix wetgran/cell at {lmp}")
+    try:
+        dst = wl.snapshot(lmp, bindir, env, expect="wetgran/cell", tries=RETRY_TRIES,
+                          wait=RETRY_WAIT_S)
+    except wl.LammpsError as err:
+        raise SystemExit(str(err)) from None
+    return dst, fingerprint(os.path.join(bindir, "liblammps.so.0"))
 
 
 def fingerprint(path):
@@ -90,18 +79,14 @@ def fingerprint(path):
     return f"{h.hexdigest()[:12]} (mtime {mtime:%Y-%m-%d %H:%M:%S})"
 
 
-def run_lammps(lmp, workdir, args, log, env):
-    start = time.time()
-    result = subprocess.run([lmp, "-nocite", "-screen", "none", "-log", log] + args,
-                            cwd=workdir, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    wall = time.time() - start
-    path = os.path.join(workdir, log)
-    text = open(path).read() if os.path.isfile(path) else ""
-    if result.returncode != 0:
-        print(text[-3000:], result.stdout[-2000:])
-        raise SystemExit(f"LAMMPS failed ({result.returncode}): {' '.join(args)}")
-    return text, wall
+def run_lammps(lmp, workdir, script, variables, log, env):
+    try:
+        result = wl.run(wl.command(lmp, script, variables, log=log, screen="none",
+                                   cwd=workdir), cwd=workdir, env=env, log=log,
+                        label=f"{script} ({log})")
+    except wl.LammpsError as err:
+        raise SystemExit(str(err)) from None
+    return result.log, result.wall
 
 
 def stress_settled(text, start_step):
@@ -161,16 +146,13 @@ def main():
     for n, seed in scenes:
         tag = f"n{n}_s{seed}"
         restart = f"start_{tag}.restart"
-        text, wall = run_lammps(lmp, args.workdir,
-                                ["-in", "in.prepare", "-var", "n", str(n), "-var", "seed",
-                                 str(seed), "-var", "restart", restart, "-var", "tvisc",
-                                 str(args.tvisc)],
-                                f"log.prepare.{tag}", env)
+        text, wall = run_lammps(lmp, args.workdir, "in.prepare",
+                                {"n": n, "seed": seed, "restart": restart,
+                                 "tvisc": args.tvisc}, f"log.prepare.{tag}", env)
         m = RE_PREP.search(text)
         if not m or float(m.group(2)) != 1.0:
             raise SystemExit(f"{tag}: the start state did not reach equilibrium")
-        atoms = int(re.search(r"Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms",
-                              text).group(1))
+        atoms = wl.loop_time(text)["atoms"]
         preps[(n, seed)] = dict(atoms=atoms, steps=int(m.group(1)), e=float(m.group(4)),
                                 z=float(m.group(5)), wall=wall)
         print(f"{tag}: prepared, {atoms} grains, equilibrium after {m.group(1)} steps, "
@@ -183,11 +165,9 @@ def main():
 
         def run_case(method, params, extra=False):
             label = "_".join(f"{k}{v}" for k, v in params.items())
-            var = ["-var", "method", method, "-var", "restart", restart, "-var", "maxsteps",
-                   str(args.maxsteps), "-var", "tvisc", str(args.tvisc)]
-            for k, v in params.items():
-                var += ["-var", k, str(v)]
-            text, wall = run_lammps(lmp, args.workdir, ["-in", "in.step"] + var,
+            var = dict({"method": method, "restart": restart, "maxsteps": args.maxsteps,
+                        "tvisc": args.tvisc}, **params)
+            text, wall = run_lammps(lmp, args.workdir, "in.step", var,
                                     f"log.{tag}.{method}_{label}", env)
             r = RE_RESULT.search(text)
             if not r:

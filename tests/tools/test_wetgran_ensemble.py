@@ -14,28 +14,17 @@ import csv
 import math
 import os
 import random
-import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
 import numpy as np
 
-SOURCE = os.environ.get("WETGRAN_SOURCE_DIR",
-                        os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-TOOLS = os.path.join(SOURCE, "tools")
-DRIVER = os.path.join(TOOLS, "wetgran_study.py")
-sys.path.insert(0, TOOLS)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_runs import HAVE_LMP, TOOLS, kill_when, run_driver  # noqa: E402
 
 import wetgran_ensemble as we  # noqa: E402
-
-LMP = os.environ.get("WETGRAN_LMP", "")
-HAVE_LMP = bool(LMP) and os.path.exists(LMP)
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-ENV.pop("LAMMPS_PLUGIN_PATH", None)
 
 COLUMNS = ["state", "branch", "P_star", "e", "z", "z_c", "z_d", "z_plus", "z_minus",
            "equilibrium", "steps", "wall_s"]
@@ -224,11 +213,6 @@ SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "1.7782794100389228", "--no-fi
          "--dumps", "none"]
 
 
-def run_driver(args, **kw):
-    return subprocess.run([sys.executable, DRIVER] + args + ["--lmp", LMP], env=ENV,
-                          capture_output=True, text=True, **kw)
-
-
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
 class EnsembleRun(unittest.TestCase):
     @classmethod
@@ -268,16 +252,9 @@ class EnsembleRun(unittest.TestCase):
     def test_resume_after_kill(self):
         self.assertEqual(self.done.returncode, 0)
         out = os.path.join(self.tmp.name, "killed")
-        cmd = [sys.executable, DRIVER, "F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out",
-               out, "--lmp", LMP] + SHORT
-        proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL, start_new_session=True)
         marker = os.path.join(out, "seed1", "stages", "001.row.csv")
-        deadline = time.time() + 300
-        while not os.path.exists(marker) and proc.poll() is None and time.time() < deadline:
-            time.sleep(0.02)
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
+        kill_when(["F30V1Vm3", "--seeds", "1-3", "--jobs", "2", "--out", out] + SHORT,
+                  marker, 300)
         self.assertTrue(os.path.exists(marker))
         self.assertFalse(os.path.exists(os.path.join(out, "seed3", "states.csv")) and
                          os.path.exists(os.path.join(out, "seed3", "stages", "003.row.csv")))
