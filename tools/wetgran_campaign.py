@@ -633,6 +633,14 @@ def _owner_alive(out):
     return True
 
 
+def _interrupt_with_parent():
+    """In Snakemake's process: a SIGINT when the driver dies, however it dies (Snakemake
+    then stops its jobs, locally or with scancel, as on Ctrl-C)."""
+    import ctypes
+    PR_SET_PDEATHSIG = 1
+    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGINT)
+
+
 def _echo_progress(out, done, period=1.0):
     """Print the lines that runs append to DIR/progress.log (the runs' own output goes to
     their logs), until done is set."""
@@ -678,7 +686,7 @@ def run(campaign, out, cores=None, slurm=False, jobs=None, dry_run=False):
             # Snakemake's Slurm executor reads $USER (absent in some batch environments)
             env = dict(os.environ, USER=os.environ.get("USER") or getpass.getuser())
             child = subprocess.Popen(argv, stdout=f, stderr=subprocess.STDOUT, env=env,
-                                     start_new_session=True)
+                                     preexec_fn=_interrupt_with_parent)
 
             def forward(signum, frame):
                 child.send_signal(signal.SIGINT)
@@ -687,8 +695,12 @@ def run(campaign, out, cores=None, slurm=False, jobs=None, dry_run=False):
             try:
                 rc = child.wait()
             except KeyboardInterrupt:
-                child.send_signal(signal.SIGINT)
-                rc = child.wait()
+                # Ctrl-C reached Snakemake too (one process group); else pass it on
+                try:
+                    rc = child.wait(timeout=5)
+                except subprocess.TimeoutExpired:
+                    child.send_signal(signal.SIGINT)
+                    rc = child.wait()
         done.set()
         echo.join()
         text, state = report(out)

@@ -3,7 +3,7 @@
 slurmd of Debian's slurm-wlm, tools/slurm-local.sh) started and stopped by this test.
 
 A small campaign (smoke's agitation series, one specimen per sample, 1 rank; then one
-sample on 2 ranks) submitted through Snakemake's Slurm executor: every run is a Slurm job
+sample on 2 ranks, up to P* = 1e-3) submitted through Snakemake's Slurm executor: every run is a Slurm job
 (its job id in run.json, the job COMPLETED in scontrol), and its tables equal those of the
 same campaign run on the local route (every column but the wall time). Needs root, the
 Slurm and munge packages (tools/install-deps.sh) and WETGRAN_LMP."""
@@ -60,13 +60,15 @@ class SlurmRoute(unittest.TestCase):
         subprocess.run([CLUSTER, "stop", cls.cluster], timeout=60)
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def campaign(self, out, *extra, slurm):
+    def campaign(self, campaign, out, samples, *extra, slurm):
         route = ["--slurm", "--jobs", "2"] if slurm else ["--cores", "2"]
-        r = subprocess.run([sys.executable, CAMPAIGN, "run", "smoke", "--series", "agitation",
-                            "--specimens", "1", "--out", out, *route, *extra], env=self.env,
-                           capture_output=True, text=True, timeout=900)
+        r = subprocess.run([sys.executable, CAMPAIGN, "run", campaign, "--out", out, *route,
+                            *extra], env=self.env, capture_output=True, text=True,
+                           timeout=900)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertIn("2 done, 0 running, 0 failed, 0 left", r.stdout)
+        self.assertIn(f"{len(samples)} done, 0 running, 0 failed, 0 left", r.stdout)
+        for sample in samples:
+            self.assertIn(f"done   {sample} seed 1", r.stdout)
         return r
 
     def scontrol_state(self, job):
@@ -75,26 +77,37 @@ class SlurmRoute(unittest.TestCase):
         m = re.search(r"JobState=(\w+)", r.stdout)
         return m.group(1) if m else r.stdout + r.stderr
 
-    def test_slurm_jobs_equal_the_local_route(self):
-        for ranks in ("1", "2"):
-            with self.subTest(ranks=ranks):
-                on_slurm = os.path.join(self.tmp, f"slurm-{ranks}")
-                here = os.path.join(self.tmp, f"local-{ranks}")
-                self.campaign(on_slurm, "--ranks", ranks, slurm=True)
-                self.campaign(here, "--ranks", ranks, slurm=False)
-                for sample in SAMPLES:
-                    job = run_json(on_slurm, sample)["slurm_job"]
-                    self.assertTrue(job, f"{sample}: not run as a Slurm job")
-                    self.assertEqual(self.scontrol_state(job), "COMPLETED")
-                    self.assertIsNone(run_json(here, sample)["slurm_job"])
-                    self.assertEqual(table(on_slurm, sample), table(here, sample), sample)
-                    log = os.path.join(on_slurm, "runs", sample, "seed1", "stages", "001.log")
-                    with open(log) as f:
-                        self.assertRegex(f.read(), rf"Loop time of .* on {ranks} procs")
-                with open(os.path.join(on_slurm, "series", "agitation", "series.csv")) as a, \
-                        open(os.path.join(here, "series", "agitation", "series.csv")) as b:
-                    self.assertEqual(a.read(), b.read())
+    def check_equal(self, on_slurm, here, samples, ranks):
+        for sample in samples:
+            job = run_json(on_slurm, sample)["slurm_job"]
+            self.assertTrue(job, f"{sample}: not run as a Slurm job")
+            self.assertEqual(self.scontrol_state(job), "COMPLETED")
+            self.assertIsNone(run_json(here, sample)["slurm_job"])
+            self.assertEqual(table(on_slurm, sample), table(here, sample), sample)
+            log = os.path.join(on_slurm, "runs", sample, "seed1", "stages", "001.log")
+            with open(log) as f:
+                self.assertRegex(f.read(), rf"Loop time of .* on {ranks} procs")
 
+    def test_1_one_rank_jobs_equal_the_local_route(self):
+        args = ("smoke", SAMPLES, "--series", "agitation", "--specimens", "1")
+        on_slurm, here = (os.path.join(self.tmp, f"{k}-1") for k in ("slurm", "local"))
+        self.campaign(args[0], on_slurm, *args[1:], slurm=True)
+        self.campaign(args[0], here, *args[1:], slurm=False)
+        self.check_equal(on_slurm, here, SAMPLES, 1)
+        with open(os.path.join(on_slurm, "series", "agitation", "series.csv")) as a, \
+                open(os.path.join(here, "series", "agitation", "series.csv")) as b:
+            self.assertEqual(a.read(), b.read())
+
+    def test_2_two_rank_job_equals_the_local_route(self):
+        """One sample on 2 ranks (mpirun -np 2 inside the job), prepared and loaded once."""
+        path = os.path.join(self.tmp, "two.yaml")
+        with open(path, "w") as f:
+            f.write("name: two\nN: 32\nspecimens: 1\nranks: 2\noptions: {pmax: 0.001}\n"
+                    "series:\n  one: {title: one, parameter: v0, samples: [F30V1Vm3]}\n")
+        on_slurm, here = (os.path.join(self.tmp, f"{k}-2") for k in ("slurm", "local"))
+        self.campaign(path, on_slurm, ("F30V1Vm3",), slurm=True)
+        self.campaign(path, here, ("F30V1Vm3",), slurm=False)
+        self.check_equal(on_slurm, here, ("F30V1Vm3",), 2)
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
