@@ -87,6 +87,9 @@ foreach(_test ${WETGRAN_TOOL_TESTS})
   set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 900
     ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};WETGRAN_LMP=$<TARGET_FILE:lmp>")
 endforeach()
+# the campaign tests run whole (small) campaigns through Snakemake, locally and on Slurm
+set_tests_properties(tools.test_wetgran_campaign tools.test_wetgran_campaign_slurm
+  PROPERTIES TIMEOUT 1800)
 
 # both ways in expose the same styles
 if(WETGRAN_STOCK_LMP)
