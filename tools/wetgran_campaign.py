@@ -639,6 +639,8 @@ def _interrupt_with_parent():
     import ctypes
     PR_SET_PDEATHSIG = 1
     ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGINT)
+    # a driver started in the background of a shell ignores SIGINT; Snakemake must not
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def _echo_progress(out, done, period=1.0):
