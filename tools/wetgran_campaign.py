@@ -35,6 +35,7 @@ import contextlib
 import csv
 import difflib
 import getpass
+import glob
 import io
 import json
 import math
@@ -469,31 +470,48 @@ def _write_json(path, data):
 
 # ---------------------------------------------------------------------- cost and status
 
+def sample_class(sample):
+    """The class of a sample whose runs take alike numbers of steps."""
+    s = ws.parse_name(sample)
+    return (f"{'RPR' if s.rpr else 'Hertz'} {'oedometric' if s.oedo else 'isotropic'}")
+
+
 def measured_rates(out):
-    """Rates measured in a campaign folder's runs (per stage and per grain-step), or None."""
+    """Rates measured in a campaign folder's runs, or None: grain-steps per core-second, and
+    the steps per preparation and per stage, overall and per sample class."""
     campaign = from_folder(out)
-    prep_steps, stage_steps, stages, grain_core_s, grain_steps = [], 0, 0, 0.0, 0.0
-    for sample, seed in campaign.runs():
-        folder = run_dir(out, sample, seed)
+    grain_core_s, grain_steps, classes = 0.0, 0.0, {}
+    # every run of the folder, also of series no longer in its campaign.json
+    for folder in sorted(glob.glob(os.path.join(out, "runs", "*", "seed*"))):
+        sample = os.path.basename(os.path.dirname(folder))
         c = run_cost(folder, campaign.ranks)
+        k = classes.setdefault(sample_class(sample), {"prep": [], "steps": 0, "stages": 0})
         if c["prepared"]:
-            prep_steps.append(c["preparation_steps"])
-        stage_steps += c["stage_steps"]
-        stages += c["stages"]
+            k["prep"].append(c["preparation_steps"])
+        k["steps"] += c["stage_steps"]
+        k["stages"] += c["stages"]
         grain_steps += (c["preparation_steps"] + c["stage_steps"]) * campaign.N
         grain_core_s += c["core_hours"] * 3600
-    if not prep_steps or not stages or grain_core_s <= 0:
+    prep = [p for k in classes.values() for p in k["prep"]]
+    stages = sum(k["stages"] for k in classes.values())
+    if not prep or not stages or grain_core_s <= 0:
         return None
     return {"grain_steps_per_core_s": grain_steps / grain_core_s,
-            "preparation_steps": statistics.fmean(prep_steps),
-            "stage_steps": stage_steps / stages, "two_rank_efficiency": 1.0,
-            "source": f"measured in {out} ({len(prep_steps)} preparations, {stages} stages, "
+            "preparation_steps": statistics.fmean(prep),
+            "stage_steps": sum(k["steps"] for k in classes.values()) / stages,
+            "two_rank_efficiency": 1.0,
+            "classes": {name: {"preparation_steps": statistics.fmean(k["prep"]),
+                               "stage_steps": k["steps"] / k["stages"]}
+                        for name, k in classes.items() if k["prep"] and k["stages"]},
+            "N": campaign.N,
+            "source": f"measured in {out} ({len(prep)} preparations, {stages} stages, "
                       f"N = {campaign.N}, {campaign.ranks} rank(s))"}
 
 
 def run_hours(campaign, rates, sample, stages_done=0, prepared=False):
-    """Core-hours of (the rest of) one run at the rates."""
-    steps = (0 if prepared else rates["preparation_steps"]) + rates["stage_steps"] * max(
+    """Core-hours of (the rest of) one run at the rates (of its sample class if measured)."""
+    r = rates.get("classes", {}).get(sample_class(sample), rates)
+    steps = (0 if prepared else r["preparation_steps"]) + r["stage_steps"] * max(
         campaign.stages(sample) - stages_done, 0)
     eff = 1.0 if campaign.ranks == 1 else rates["two_rank_efficiency"]
     return steps * campaign.N / (rates["grain_steps_per_core_s"] * eff) / 3600
@@ -516,10 +534,17 @@ def estimate(campaign, rates=None):
              f"per core-second, {rates['preparation_steps']:.3g} steps per preparation, "
              f"{rates['stage_steps']:.3g} per stage"
              + (f", 2-rank efficiency {rates['two_rank_efficiency']:g}"
-                if campaign.ranks > 1 else ""),
-             "assumptions: the steps per preparation and per stage do not depend on N or on "
-             "the sample; the cost per grain-step does not depend on N (it falls slightly "
+                if campaign.ranks > 1 else "")
+             + "".join(f"; {name}: {k['preparation_steps']:.3g} per preparation, "
+                       f"{k['stage_steps']:.3g} per stage"
+                       for name, k in sorted(rates.get("classes", {}).items())),
+             "assumptions: the steps per preparation and per stage do not depend on N (nor "
+             "on the sample within a class, when the rates give classes); the cost per grain-step does not depend on N (it falls slightly "
              "with N: doc/benchmarks.md); stages per program from each sample's P*_max"]
+    if rates.get("N", campaign.N) != campaign.N:
+        lines.append(f"note: rates measured at N = {rates['N']}, not {campaign.N}: the cost "
+                     "per grain-step falls with N (fixed costs per step), so small-N rates "
+                     "overestimate large campaigns")
     return total, lines
 
 

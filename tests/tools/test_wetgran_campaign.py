@@ -257,6 +257,14 @@ class SeriesFigures(unittest.TestCase):
                                    end.std(ddof=1) / math.sqrt(3), places=9)
             self.assertEqual(r["specimens"], "3")
         self.assertFalse(rows(os.path.join(folder, "pnc.csv")))   # no dumps: nothing drawn
+        # the rates of these runs: 1000 steps and 1 s for the preparation and each of the
+        # 57 stages of 32 grains, 1 rank: 32000 grain-steps per core-second
+        rates = wc.measured_rates(out)
+        self.assertAlmostEqual(rates["grain_steps_per_core_s"], 32000.0)
+        self.assertEqual((rates["preparation_steps"], rates["stage_steps"]), (1000, 1000))
+        self.assertEqual(list(rates["classes"]), ["Hertz isotropic"])
+        total, _ = wc.estimate(campaign, rates)
+        self.assertAlmostEqual(total, 6 * 58 * 1000 * 32 / 32000 / 3600)
 
 
 @unittest.skipUnless(HAVE_LMP and HAVE_SNAKEMAKE, "needs WETGRAN_LMP and snakemake")
