@@ -10,7 +10,8 @@ this machine or on a Slurm cluster, ending in the comparative figures of each se
     wetgran_campaign.py figures  DIR                        ensembles and series figures
 
 Size options (override the campaign file, e.g. to fit a machine): --N N, --specimens S,
---ranks K, --pmax P, --series a,b (only these series).
+--ranks K, --pmax P, --series a,b (only these series), --set KEY=VALUE (an option of every
+run, as under options:).
 
 A campaign file (YAML; campaigns/*.yaml, doc/campaigns.md) names the campaign, the size of
 every specimen (N grains), the specimens per sample (seeds 1..S), the protocol preset and
@@ -298,8 +299,8 @@ def campaign_path(name):
     return path
 
 
-def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None):
-    """The Campaign of a file with the size overrides applied."""
+def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None, settings=()):
+    """The Campaign of a file with the size overrides and --set KEY=VALUE options applied."""
     path = campaign_path(path)
     spec = read_spec(path)
     if not isinstance(spec, dict):
@@ -308,8 +309,11 @@ def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None):
     for key, value in (("N", N), ("specimens", specimens), ("ranks", ranks)):
         if value is not None:
             spec[key] = value
+    extra = dict(settings)
     if pmax is not None:
-        spec["options"] = {**(spec.get("options") or {}), "pmax": pmax}
+        extra["pmax"] = pmax
+    if extra:
+        spec["options"] = {**(spec.get("options") or {}), **extra}
     if series:
         chosen = [s for s in series.split(",") if s]
         have = spec.get("series") or {}
@@ -755,6 +759,13 @@ def figures(out):
 
 # ------------------------------------------------------------------------------- CLI
 
+def _setting(text):
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got '{text}'")
+    return key, value
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="wetgran_campaign.py", description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -769,6 +780,10 @@ def main(argv=None):
         p.add_argument("--ranks", type=int, help="MPI ranks per run")
         p.add_argument("--pmax", type=float, help="largest P* of every run")
         p.add_argument("--series", help="only these series (comma-separated names)")
+        p.add_argument("--set", dest="settings", action="append", default=[],
+                       type=_setting, metavar="KEY=VALUE",
+                       help="a wetgran_study.py option of every run (as under options:, "
+                            "e.g. max-steps=200000; repeatable)")
         return p
 
     sized(sub.add_parser("check", help="validate a campaign file and list its runs"))
@@ -798,7 +813,7 @@ def main(argv=None):
                 print(report(args.out)[0], end="")
             return 0
         campaign = load(args.campaign, args.N, args.specimens, args.ranks, args.pmax,
-                        args.series)
+                        args.series, args.settings)
         if args.command == "check":
             print(f"{campaign.source}: campaign {campaign.name}, {len(campaign.series)} series,"
                   f" {len(campaign.samples)} samples, {len(campaign.runs())} runs")
