@@ -143,19 +143,23 @@ def curves(out, series, quantities, outdir, name, ylabels, x_key):
         table = we.read_rows(os.path.join(out, "runs", sample, "ensemble.csv"))
         for ax, q in zip(axes[0], quantities):
             for branch, style in BRANCH_STYLE.items():
-                sel = [r for r in table if r["branch"] == branch and _f(r[f"{q}_mean"]) is not
-                       None and (_f(r.get(f"{x_key}_mean", r.get(x_key))) or 0) > 0]
-                if not sel:
-                    continue
-                x = np.array([_f(r.get(f"{x_key}_mean", r.get(x_key))) for r in sel])
-                m = np.array([_f(r[f"{q}_mean"]) for r in sel])
+                # every state of the branch: one without a specimen in equilibrium (or,
+                # for sigma_m*, without its x) is a gap in the curve, not a straight line
+                sel = [r for r in table if r["branch"] == branch]
+                x = np.array([_f(r.get(f"{x_key}_mean", r.get(x_key))) or np.nan for r in sel])
+                m = np.array([_f(r[f"{q}_mean"]) if r[f"{q}_mean"] else np.nan for r in sel])
                 se = np.array([_f(r[f"{q}_se"]) if r[f"{q}_se"] else 0.0 for r in sel])
+                keep = np.isfinite(x) & (x > 0) if x_key == "P_star" else np.ones(len(x), bool)
+                x, m, se = x[keep], m[keep], se[keep]
+                if not np.isfinite(m).any():
+                    continue
                 ax.plot(np.log10(x), m, style, color=f"C{c}", marker=".",
                         label=_label(sample, series["parameter"]) if branch == "loading"
                         else None)
                 ax.fill_between(np.log10(x), m - se, m + se, color=f"C{c}", alpha=0.25,
                                 linewidth=0)
-                rows += [(sample, branch, q, xi, mi, si) for xi, mi, si in zip(x, m, se)]
+                rows += [(sample, branch, q, xi, mi, si) for xi, mi, si in zip(x, m, se)
+                         if np.isfinite(xi) and np.isfinite(mi)]
     xl = r"$\log_{10}\sigma_m^*$" if x_key == "sigma_m_star" else r"$\log_{10} P^*$"
     for ax, yl in zip(axes[0], ylabels):
         ax.set_xlabel(xl)
