@@ -22,7 +22,8 @@ static constexpr double FINGERPRINT_TOLERANCE = 1e-9;
 static constexpr int WEIGHT_PERIOD = 7919;
 
 FixWetgranHistory::FixWetgranHistory(LAMMPS *lmp, int narg, char **arg) :
-    FixNeighHistory(lmp, narg, arg), partners_current(true), rates_recorded(true),
+    FixNeighHistory(lmp, narg, arg), partners_current(true), neighbor_values_stale(false),
+    rates_recorded(true),
     have_fingerprint(false), last{}
 {
 }
@@ -33,6 +34,23 @@ void FixWetgranHistory::pre_exchange()
 {
   FixNeighHistory::pre_exchange();
   partners_current = true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixWetgranHistory::post_neighbor()
+{
+  FixNeighHistory::post_neighbor();
+  neighbor_values_stale = false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+const double *FixWetgranHistory::partner_values(int i, tagint partner_tag) const
+{
+  for (int k = 0; k < npartner[i]; k++)
+    if (partner[i][k] == partner_tag) return &valuepartner[i][dnum * k];
+  return nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -141,7 +159,8 @@ void FixWetgranHistory::relayout(int values, const std::vector<int> &source)
   std::fill(zeroes, zeroes + dnum, 0.0);
   delete[] ipage_atom;
   ipage_atom = nullptr;    // makes allocate_pages() size the pages for the new layout
-  allocate_pages();
+  allocate_pages();        // frees the pages firstflag and firstvalue point into
+  neighbor_values_stale = true;
 
   maxpartner = 0;
   size_t t = 0;

@@ -9,6 +9,9 @@
      Here the copy is made only when the per-atom partner data is out of
      date, i.e. the pair has advanced the history since the last copy;
    - a new layout of its values when the pair's enabled mechanisms change;
+     the per-neighbor copy (firstvalue) then points into freed pages until
+     the next neighbor build, and the values are read from the per-atom
+     partner data instead (partner_values());
    - a fingerprint of the velocities at the end of a run (and in restart
      files), by which the pair tells whether they were set anew since.
 ------------------------------------------------------------------------- */
@@ -34,6 +37,7 @@ class FixWetgranHistory : public FixNeighHistory {
   FixWetgranHistory(class LAMMPS *, int, char **);
 
   void pre_exchange() override;
+  void post_neighbor() override;
   void post_run() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -45,6 +49,14 @@ class FixWetgranHistory : public FixNeighHistory {
   // of the current layout, or is zero where source[m] < 0. Between runs only.
   void relayout(int values, const std::vector<int> &source);
 
+  // firstflag/firstvalue hold the history in the current layout (false from relayout() to
+  // the next neighbor build, when they point into freed pages)
+  bool neighbor_values_current() const { return !neighbor_values_stale; }
+
+  // The values of the pair (i, the grain of ID `partner_tag`) seen from i, from the per-atom
+  // partner data (i owned); null when the pair has no history. Valid between runs only.
+  const double *partner_values(int i, tagint partner_tag) const;
+
   // the velocities and angular velocities are those of the last step that advanced the
   // history (the end of the last run with steps, or the restart file; true if unknown)
   bool velocities_unchanged() const;
@@ -54,7 +66,8 @@ class FixWetgranHistory : public FixNeighHistory {
   using Fingerprint = std::array<double, 4>;
   Fingerprint fingerprint() const;
 
-  bool partners_current;    // per-atom partner data holds the latest history
+  bool partners_current;        // per-atom partner data holds the latest history
+  bool neighbor_values_stale;    // relayout() since the last neighbor build
   bool rates_recorded;      // `last` is the fingerprint of the last step that advanced it
   bool have_fingerprint;
   Fingerprint last;

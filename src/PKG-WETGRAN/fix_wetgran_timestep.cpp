@@ -6,9 +6,10 @@
    (PairWetgran::pair_critical_step: normal, sliding-with-rolling and rotation modes, Hertz
    K_N at the contact's overlap, at least min_overlap d_ij); with no contact, the critical
    step of the lightest grains of each type pair at min_overlap. Reset on the steps that are
-   multiples of N, and at the setup of the first run (or of a run starting on such a step),
-   so that a run split into several runs, or continued from a restart file, takes the same
-   steps as one run.
+   multiples of N, and at the setup of the first run, of a run starting on such a step, or
+   of a run whose dt is not the one the fix set last (a timestep command since, e.g. after
+   read_restart), so that a run split into several runs, or continued from a restart file,
+   takes the same steps as one run.
 ------------------------------------------------------------------------- */
 
 #include "fix_wetgran_timestep.h"
@@ -35,12 +36,16 @@ using namespace FixConst;
 static constexpr double DEFAULT_FRACTION = 0.25;       // dt / critical step
 static constexpr double DEFAULT_MIN_OVERLAP = 1e-4;    // overlap/d_ij floor of K_N (Hertz)
 static constexpr int NVALUES = 3;                      // dt, critical step, deepest overlap/d
+// first word of the restart record since it holds dt_set (the records before began with
+// last_reset >= -1)
+static constexpr double RESTART_TAG = -2.0;
+static constexpr int RESTART_VALUES = 5;    // tag, last_reset, critical, deepest, dt_set
 
 /* ---------------------------------------------------------------------- */
 
 FixWetgranTimestep::FixWetgranTimestep(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), fraction(DEFAULT_FRACTION), min_overlap(DEFAULT_MIN_OVERLAP), dt_max(0.0),
-    critical(0.0), deepest(0.0), last_reset(-1), pair(nullptr)
+    critical(0.0), deepest(0.0), dt_set(0.0), last_reset(-1), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix wetgran/timestep", error);
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
@@ -105,7 +110,8 @@ void FixWetgranTimestep::init()
 
 void FixWetgranTimestep::setup(int /*vflag*/)
 {
-  if (last_reset < 0 || update->ntimestep % nevery == 0) reset_time_step();
+  if (last_reset < 0 || update->ntimestep % nevery == 0 || update->dt != dt_set)
+    reset_time_step();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -128,6 +134,7 @@ void FixWetgranTimestep::reset_time_step()
   if (critical == std::numeric_limits<double>::max()) return;    // no grains (yet)
   double dt = fraction * critical;
   if (dt_max > 0.0) dt = std::min(dt, dt_max);
+  dt_set = dt;
   if (dt == update->dt) return;
 
   // what Input::timestep() and fix dt/reset do when dt changes
@@ -160,10 +167,11 @@ double FixWetgranTimestep::compute_vector(int n)
 void FixWetgranTimestep::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[3] = {static_cast<double>(last_reset), critical, deepest};
-    int size = 3 * sizeof(double);
+    double list[RESTART_VALUES] = {RESTART_TAG, static_cast<double>(last_reset), critical, deepest,
+                                   dt_set};
+    int size = RESTART_VALUES * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), RESTART_VALUES, fp);
   }
 }
 
@@ -172,7 +180,17 @@ void FixWetgranTimestep::write_restart(FILE *fp)
 void FixWetgranTimestep::restart(char *buf)
 {
   auto *list = (double *) buf;
-  last_reset = static_cast<bigint>(list[0]);
-  critical = list[1];
-  deepest = list[2];
+  if (list[0] == RESTART_TAG) {
+    last_reset = static_cast<bigint>(list[1]);
+    critical = list[2];
+    deepest = list[3];
+    dt_set = list[4];
+  } else {
+    // the record of earlier versions (last_reset, critical, deepest), written when dt was the
+    // one the fix set last
+    last_reset = static_cast<bigint>(list[0]);
+    critical = list[1];
+    deepest = list[2];
+    dt_set = update->dt;
+  }
 }

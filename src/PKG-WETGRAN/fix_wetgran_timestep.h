@@ -39,6 +39,7 @@ class FixWetgranTimestep : public Fix {
   double dt_max;         // upper bound of dt (0: none)
   double critical;       // the critical step found at the last reset
   double deepest;        // largest overlap/d_ij of a contact at the last reset
+  double dt_set;         // the time step the last reset chose
   bigint last_reset;     // step of the last reset (-1: never)
   class PairWetgran *pair;
 };

@@ -1036,7 +1036,9 @@ double PairWetgran::rupture_range(double r1, double r2) const
 /* ----------------------------------------------------------------------
    what the pair (i, j) exerts now, i owned, j owned or ghost, from the
    stored history, which is read and never advanced; used by single() and
-   the analysis computes
+   the analysis computes. After the history fix laid its values out anew
+   (a mechanism change, at init) and before the next neighbor build, the
+   history comes from the fix's per-atom partner data.
 ------------------------------------------------------------------------- */
 
 bool PairWetgran::pair_forces(int i, int j, PairForces &out)
@@ -1044,6 +1046,12 @@ bool PairWetgran::pair_forces(int i, int j, PairForces &out)
   std::vector<double> &hist = history_buffer;
   hist.assign(std::max(1, layout.total()), 0.0);
   bool found = !fix_history || layout.total() == 0;
+  if (!found && !fix_history->neighbor_values_current()) {
+    // laid out anew since the last neighbor build: the per-atom copy holds the history
+    const double *src = fix_history->partner_values(i, atom->tag[j]);
+    if (src) std::copy_n(src, layout.total(), hist.begin());
+    found = true;
+  }
   if (!found) {
     // the pair is stored once: under i, or under the owned copy of j (partners are
     // matched by atom ID, since the other one may be a periodic image)

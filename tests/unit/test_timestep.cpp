@@ -29,6 +29,36 @@ double critical_step(double d1, double d2, double overlap, double zeta)
   return std::min(normal, sliding);
 }
 
+// the critical step of the stiffest contact of the grains of `s` (periodic box, nearest
+// images), Hertz stiffness at each contact's overlap but at least floor d_ij; `contacts`
+// counts the contacts
+double stiffest_contact_step(Sim &s, double floor, double zeta, int &contacts)
+{
+  const auto x = s.gather("x", 3);
+  const auto radius = s.gather("radius", 1);
+  const int n = static_cast<int>(radius.size());
+  double box[3];
+  for (int k = 0; k < 3; k++) box[k] = s.eval(std::string("l") + "xyz"[k]);
+  double expected = 1e300;
+  contacts = 0;
+  for (int i = 0; i < n; i++)
+    for (int j = i + 1; j < n; j++) {
+      double rsq = 0;
+      for (int k = 0; k < 3; k++) {
+        double dx = x[3 * j + k] - x[3 * i + k];
+        dx -= box[k] * std::round(dx / box[k]);    // nearest image
+        rsq += dx * dx;
+      }
+      const double overlap = radius[i] + radius[j] - std::sqrt(rsq);
+      if (overlap < 0) continue;
+      contacts++;
+      const double dij = 4 * radius[i] * radius[j] / (radius[i] + radius[j]);
+      expected = std::min(expected, critical_step(2 * radius[i], 2 * radius[j],
+                                                  std::max(overlap, floor * dij), zeta));
+    }
+  return expected;
+}
+
 const std::string COEFF = "normal hertz E 70e9 nu 0.3 damping 0.3 friction 0.3";
 
 }    // namespace
@@ -85,26 +115,8 @@ TEST(Timestep, TheDeepestOfManyContactsSetsTheStep)
   s.cmd("unfix dt");
   s.cmd("fix dt all wetgran/timestep 1 fraction 0.5 overlap 1e-9");
   s.cmd("run 0");
-  const auto x = s.gather("x", 3);
-  const auto radius = s.gather("radius", 1);
-  const int n = static_cast<int>(radius.size());
-  double box[3];
-  for (int k = 0; k < 3; k++) box[k] = s.eval(std::string("l") + "xyz"[k]);
-  double expected = 1e300;
   int contacts = 0;
-  for (int i = 0; i < n; i++)
-    for (int j = i + 1; j < n; j++) {
-      double rsq = 0;
-      for (int k = 0; k < 3; k++) {
-        double dx = x[3 * j + k] - x[3 * i + k];
-        dx -= box[k] * std::round(dx / box[k]);    // nearest image
-        rsq += dx * dx;
-      }
-      const double overlap = radius[i] + radius[j] - std::sqrt(rsq);
-      if (overlap < 0) continue;
-      contacts++;
-      expected = std::min(expected, critical_step(2 * radius[i], 2 * radius[j], overlap, 0.3));
-    }
+  const double expected = stiffest_contact_step(s, 0.0, 0.3, contacts);
   ASSERT_GT(contacts, 20);
   EXPECT_NEAR(s.eval("dt"), 0.5 * expected, 1e-9 * expected) << contacts << " contacts";
 }
@@ -136,6 +148,33 @@ TEST(Timestep, SplitRunsAndRestartsTakeTheSameSteps)
   EXPECT_LT(state_difference(state(c), continuous), 1e-9);
   EXPECT_DOUBLE_EQ(c.eval("dt"), dt_end);
   EXPECT_NEAR(c.eval("time"), time_end, 1e-12 * time_end);
+  std::remove(file.c_str());
+}
+
+TEST(Timestep, ATimeStepSetAfterReadRestartIsResetAtSetup)
+{
+  // a restart written between two resets (step 3001, resets every 7 steps), then a
+  // `timestep` command before the fix is defined again: the first run resets dt at once
+  const std::string wet =
+      COEFF + " capillary maugis gamma " + num(GAMMA) + " theta 0 volume " + num(VM);
+  const std::string file = ::testing::TempDir() + "wetgran_timestep_reset.bin";
+  const std::string fix = "fix dt all wetgran/timestep 7 fraction 0.2";
+  Sim a;
+  wet_gas(a, "on", wet);
+  a.cmd(fix);
+  a.cmd("run 3000");
+  a.cmd("run 1");    // step 3001, between two resets
+  a.cmd("write_restart " + file);
+
+  Sim b;
+  read_wet_gas(b, file);
+  b.cmd("timestep 1e-12");
+  b.cmd(fix);
+  b.cmd("run 0");
+  int contacts = 0;
+  const double expected = 0.2 * stiffest_contact_step(b, 1e-4, 0.3, contacts);
+  ASSERT_GT(contacts, 10);
+  EXPECT_NEAR(b.eval("dt"), expected, 1e-9 * expected);
   std::remove(file.c_str());
 }
 

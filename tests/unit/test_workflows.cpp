@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <utility>
@@ -213,6 +215,50 @@ TEST(Workflows, MechanismsSwitchBetweenRunsKeepWhatStaysOn)
   }
   EXPECT_EQ(wet.size(), dry.size()) << "no bridge between distant grains";
   s.cmd("run 500");
+}
+
+TEST(Workflows, PairForcesBetweenAMechanismChangeAndTheNextRun)
+{
+  // rolling and pivoting switched on: write_restart lays the history out anew before any
+  // neighbor build; what the pairs exert is then read from the new layout, springs and
+  // bridges kept, the moments at zero
+  const std::string file = ::testing::TempDir() + "wetgran_relayout_pair_forces.bin";
+  Sim s;
+  wet_gas(s, "on",
+          "normal hertz E 70e9 nu 0.3 damping 0.3 friction 0.3 capillary maugis gamma " +
+              num(GAMMA) + " theta 10 volume " + num(VM) + " scaled");
+  s.cmd("fix dt all wetgran/timestep 10");
+  s.cmd("run 3000");
+  auto *pair = dynamic_cast<PairWetgran *>(s.lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+  auto *atom = s.lmp->atom;
+  // contacts between grains of the box (not through a periodic boundary), by atom IDs
+  std::map<std::pair<int, int>, std::array<double, 3>> springs;
+  double ft_scale = 0.0;
+  for (int a = 1; a <= atom->natoms; a++)
+    for (int b = a + 1; b <= atom->natoms; b++) {
+      const int i = atom->map(a), j = atom->map(b);
+      double rsq = 0.0;
+      for (int k = 0; k < 3; k++) rsq += std::pow(atom->x[j][k] - atom->x[i][k], 2);
+      if (std::sqrt(rsq) > atom->radius[i] + atom->radius[j]) continue;
+      PairForces f;
+      ASSERT_TRUE(pair->pair_forces(i, j, f));
+      springs[{a, b}] = {f.ft[0], f.ft[1], f.ft[2]};
+      ft_scale = std::max(ft_scale, norm3(f.ft));
+    }
+  ASSERT_GT(springs.size(), 5u);
+  ASSERT_GT(ft_scale, 0.0);
+
+  s.cmd("pair_coeff * * " + full_physics_coeff());
+  s.cmd("write_restart " + file);
+  for (const auto &p : springs) {
+    PairForces f;
+    EXPECT_TRUE(pair->pair_forces(atom->map(p.first.first), atom->map(p.first.second), f));
+    for (int k = 0; k < 3; k++) EXPECT_NEAR(f.ft[k], p.second[k], 1e-12 * ft_scale);
+    EXPECT_TRUE(f.bridged) << p.first.first << " " << p.first.second;
+    EXPECT_EQ(norm3(f.moment), 0.0);
+  }
+  std::remove(file.c_str());
 }
 
 TEST(Workflows, RestartAfterMechanismChangeContinuesExactly)
