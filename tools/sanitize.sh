@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite (ctest: unit tests, mpi.two_ranks, the examples on 1 and 2 ranks, the
 # plugin in the stock LAMMPS, the Python tools) under AddressSanitizer + UndefinedBehavior-
-# Sanitizer, in a build of its own (doc/sanitizers.md). Not part of .ci/run.
+# Sanitizer, in a build of its own (doc/sanitizers.md). .ci/run runs it after ctest.
 #
 #   tools/sanitize.sh [build dir]     configure, build (nice -n 10, -j2), run, summarise
 #   tools/sanitize.sh --env [dir]     print the sanitizer environment (to run a test by hand:
