@@ -361,8 +361,7 @@ void ComputeWetgranContacts::evaluate()
     sums[S_FN] += f.fn;
     sums[S_INTERACTING] += 1.0;
     if (table == Table::FORCES) {
-      const double dij = 4.0 * ri * rj / (ri + rj);
-      samples.push_back({f.fn, contact_capillary_force(p.bridge, dij), cls});
+      samples.push_back({f.fn, contact_capillary_force(p.bridge, pair_diameter(ri, rj)), cls});
     }
   });
   report_missing_history(lmp, STYLE, id, missing, history_warned);

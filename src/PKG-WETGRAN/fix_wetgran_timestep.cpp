@@ -3,8 +3,9 @@
    fix wetgran/timestep (doc/fix_wetgran_timestep.rst)
 
    dt = fraction x min over contacts of the critical step of Velocity Verlet for that contact
-   (PairWetgran::pair_critical_step: normal, sliding-with-rolling and rotation modes, Hertz
-   K_N at the contact's overlap, at least min_overlap d_ij); with no contact, the critical
+   (Wetgran::pair_critical_step, wetgran_timestep.h: normal, sliding-with-rolling and
+   rotation modes, Hertz K_N at the contact's overlap, at least min_overlap d_ij); with no
+   contact, the critical
    step of the lightest grains of each type pair at min_overlap. Reset on the steps that are
    multiples of N, and at the setup of the first run, of a run starting on such a step, or
    of a run whose dt is not the one the fix set last (a timestep command since, e.g. after

@@ -18,6 +18,7 @@
 #include "update.h"
 #include "utils.h"
 #include "wetgran_mechanisms.h"
+#include "wetgran_timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +39,6 @@ static constexpr double NO_RADIUS = std::numeric_limits<double>::max();    // no
 static constexpr double CHECK_OVERLAP = 0.01;
 static constexpr double DT_WARN_FRACTION = 1.0;
 static constexpr double DT_ERROR_FRACTION = 3.0;
-// moment of inertia of a solid sphere, I = INERTIA_FACTOR m R^2 (MODEL 1)
-static constexpr double INERTIA_FACTOR = 0.4;
 
 static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX_ID) + "_DUMMY";
 
@@ -552,10 +551,11 @@ double PairWetgran::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   The interaction law of one pair (MODEL 2): geometry once, then each
-   mechanism. del = x_j - x_i, rsq = |del|^2. History is read from hist and,
-   when advance is true, advanced in place (never during setup, so that a
-   run continues exactly after a restart).
+   The interaction law of one pair (MODEL 2): the geometry and the bridge
+   life cycle, then the mechanisms of an interacting pair. del = x_j - x_i,
+   rsq = |del|^2. History is read from hist and, when advance is true,
+   advanced in place (never during setup, so that a run continues exactly
+   after a restart).
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
@@ -564,144 +564,176 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
                                           bool advance, PairForces &out) const
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
-  const double ri = g.radius[i], rj = g.radius[j];
+  PairMotion m;
+  m.ri = g.radius[i];
+  m.rj = g.radius[j];
   if (rsq == 0.0) coincident_centres(i, j);
-  const double r = std::sqrt(rsq);
-  const double rinv = 1.0 / r;
-  double *n = out.n;
-  for (int k = 0; k < 3; k++) n[k] = del[k] * rinv;
-  const double gap = r - (ri + rj);
-  const bool contact = in_contact(gap);
+  m.rsq = rsq;
+  m.r = std::sqrt(rsq);
+  m.rinv = 1.0 / m.r;
+  for (int k = 0; k < 3; k++) out.n[k] = del[k] * m.rinv;
+  m.gap = m.r - (m.ri + m.rj);
+  m.contact = in_contact(m.gap);
 
-  // bridge life cycle (MODEL 2.3): forms at h <= D_c, ruptures once h > D_r
-
-  bool bridged = false;
-  double volume = 0.0;
+  BridgeState bridge;
   if constexpr (WET) {
-    bridged = hist[layout.bridge] != 0.0;
-    if (!p.bridge.wet)
-      bridged = false;
-    else if (!bridged && gap <= p.bridge.creation)
-      bridged = true;
-    // the volume enters the force beyond contact, and every Soulie force
-    if (bridged && (gap > 0.0 || CAPILLARY == CapillaryLaw::SOULIE))
-      volume = meniscus_volume(p.bridge, ri, rj);
-    if (bridged && gap > 0.0 && gap > rupture_distance(p.bridge, ri, rj, volume)) bridged = false;
-    if (advance) hist[layout.bridge] = bridged ? 1.0 : 0.0;
+    bridge = bridge_life_cycle<CAPILLARY>(p.bridge, hist[layout.bridge] != 0.0, m.ri, m.rj, m.gap);
+    if (advance) hist[layout.bridge] = bridge.present ? 1.0 : 0.0;
   }
-  out.bridged = bridged;
-  out.interacting = contact || bridged;
+  out.bridged = bridge.present;
+  out.interacting = m.contact || bridge.present;
   if (!out.interacting) return;
 
-  const double dij = 4.0 * ri * rj / (ri + rj);    // d_ij = 2 d_i d_j / (d_i + d_j)
+  m.dij = pair_diameter(m.ri, m.rj);
+  const double *n = out.n;
   const double *vi = g.v[i], *vj = g.v[j];
-  const double *wi = g.omega[i], *wj = g.omega[j];
-  const double dt = advance ? update->dt : 0.0;
-  const double spin = dt * 0.5 * (dot3(wi, n) + dot3(wj, n));
+  m.wi = g.omega[i];
+  m.wj = g.omega[j];
+  m.dt = advance ? update->dt : 0.0;
+  m.spin = m.dt * 0.5 * (dot3(m.wi, n) + dot3(m.wj, n));
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
-  double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
+  for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
   if (cell_strain_rate)
-    for (int k = 0; k < 3; k++) vrel[k] += cell_strain_rate[k] * del[k];
+    for (int k = 0; k < 3; k++) m.vrel[k] += cell_strain_rate[k] * del[k];
 
-  // normal elasticity and damping (MODEL 2.1, 2.2)
-
-  double overlap = 0.0, kn = 0.0;
   const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
   const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
-  if (contact) {
-    overlap = -gap;
+  const double kn =
+      add_normal<NORMAL>(m, p, reduced_mass(g.rmass[i], g.rmass[j]), previous_overlap, hist,
+                         advance, out);
+  if constexpr (WET)
+    if (bridge.present) add_capillary<CAPILLARY>(m, p.bridge, bridge.volume, out);
+  if constexpr (FRICTION) add_tangential<NORMAL>(m, p, kn, previous_overlap, hist, advance, out);
+  if constexpr (RPR) add_rolling_pivoting(m, p, hist, advance, out);
+}
+
+/* ----------------------------------------------------------------------
+   normal elasticity and damping (MODEL 2.1, 2.2); returns K_N (0 out of
+   contact). Setup reuses the dh/dt of the last step (velocities are then a
+   half step later).
+------------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL>
+WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairParams &p,
+                                              double meff, double previous_overlap, double *hist,
+                                              bool advance, PairForces &out) const
+{
+  double overlap = 0.0, kn = 0.0;
+  if (m.contact) {
+    overlap = -m.gap;
     out.overlap = overlap;
-    const Elastic e = NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap)
+    const Elastic e = NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, m.dij, overlap)
                                                  : linear_normal(p.kn, overlap);
     out.fne = e.force;
     kn = e.stiffness;
     out.fn = e.force;
     if (layout.gap_rate != HistoryLayout::ABSENT) {
-      // setup reuses the dh/dt of the last step (velocities are then a half step later)
-      double gap_rate = dot3(vrel, n);
+      double gap_rate = dot3(m.vrel, out.n);
       if (advance)
         hist[layout.gap_rate] = gap_rate;
       else if (reuse_rates && previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
-      const double mi = g.rmass[i], mj = g.rmass[j];
-      out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
+      out.fn += normal_damping(p.damping, meff, kn, gap_rate);
     }
   }
-  if (advance && track_overlap) hist[layout.overlap_prev] = overlap;
-  if (advance && !contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
+  if (advance && layout.overlap_prev != HistoryLayout::ABSENT) hist[layout.overlap_prev] = overlap;
+  if (advance && !m.contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
+  return kn;
+}
 
-  // capillary bridge (MODEL 2.3)
+/* ----------------------------------------------------------------------
+   capillary bridge force (MODEL 2.3) of a bridge present
+------------------------------------------------------------------------- */
 
-  if constexpr (WET) {
-    if (bridged) {
-      out.fcap = capillary_force(CAPILLARY, p.bridge, ri, rj, dij, volume, gap);
-      out.fn += out.fcap;
-    }
-  }
+template <CapillaryLaw CAPILLARY>
+WETGRAN_INLINE void PairWetgran::add_capillary(const PairMotion &m, const Bridge &b,
+                                               double volume, PairForces &out) const
+{
+  out.fcap = capillary_force(CAPILLARY, b, m.ri, m.rj, m.dij, volume, m.gap);
+  out.fn += out.fcap;
+}
 
-  // tangential spring with Coulomb limit on the elastic normal force (MODEL 2.4)
+/* ----------------------------------------------------------------------
+   tangential spring with Coulomb limit on the elastic normal force
+   (MODEL 2.4); the stored force is cleared out of contact
+------------------------------------------------------------------------- */
 
-  if constexpr (FRICTION) {
-    double *ft = out.ft;
-    double *stored = hist + layout.tangential;
-    if (contact) {
-      for (int k = 0; k < 3; k++) ft[k] = stored[k];
-      follow_pair_rotation(ft, n, spin);
-      double kt = p.kt;
-      if constexpr (NORMAL == NormalLaw::HERTZ) {
-        kt = p.kt_ratio * kn;
-        // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
-        if (advance && overlap < previous_overlap) {
-          const double scale = std::sqrt(overlap / previous_overlap);
-          for (int k = 0; k < 3; k++) ft[k] *= scale;
-        }
-      }
-      // velocity of i's contact point relative to j's (MODEL 2.4):
-      // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
-      // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
-      const double plane = (rsq + ri * ri - rj * rj) * 0.5 * rinv;    // signed, from i
-      const double li = std::min(std::fabs(plane), ri);
-      const double lj = std::min(std::fabs(r - plane), rj);
-      out.arm_i = li;
-      out.arm_j = lj;
-      const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
-                           li * wi[2] + lj * wj[2]};
-      double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
-                        -vrel[2] + w[0] * n[1] - w[1] * n[0]};
-      const double sn = dot3(slip, n);
-      for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
-      tangential_spring(ft, kt, slip, dt, p.mu * out.fne);
-      if (advance)
-        for (int k = 0; k < 3; k++) stored[k] = ft[k];
-    } else if (advance) {
+template <NormalLaw NORMAL>
+WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairParams &p,
+                                                double kn, double previous_overlap, double *hist,
+                                                bool advance, PairForces &out) const
+{
+  double *ft = out.ft;
+  double *stored = hist + layout.tangential;
+  if (!m.contact) {
+    if (advance)
       for (int k = 0; k < 3; k++) stored[k] = 0.0;
+    return;
+  }
+  const double *n = out.n;
+  for (int k = 0; k < 3; k++) ft[k] = stored[k];
+  follow_pair_rotation(ft, n, m.spin);
+  double kt = p.kt;
+  if constexpr (NORMAL == NormalLaw::HERTZ) {
+    kt = p.kt_ratio * kn;
+    // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
+    if (advance && out.overlap < previous_overlap) {
+      const double scale = std::sqrt(out.overlap / previous_overlap);
+      for (int k = 0; k < 3; k++) ft[k] *= scale;
     }
   }
+  // velocity of i's contact point relative to j's (MODEL 2.4):
+  // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
+  // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
+  const double ri = m.ri, rj = m.rj;
+  const double plane = (m.rsq + ri * ri - rj * rj) * 0.5 * m.rinv;    // signed, from i
+  const double li = std::min(std::fabs(plane), ri);
+  const double lj = std::min(std::fabs(m.r - plane), rj);
+  out.arm_i = li;
+  out.arm_j = lj;
+  const double *wi = m.wi, *wj = m.wj, *vrel = m.vrel;
+  const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1], li * wi[2] + lj * wj[2]};
+  double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
+                    -vrel[2] + w[0] * n[1] - w[1] * n[0]};
+  const double sn = dot3(slip, n);
+  for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
+  tangential_spring(ft, kt, slip, m.dt, p.mu * out.fne);
+  if (advance)
+    for (int k = 0; k < 3; k++) stored[k] = ft[k];
+}
 
-  // rolling and pivoting springs, limits on the elastic normal force (MODEL 2.5)
+/* ----------------------------------------------------------------------
+   rolling and pivoting springs, limits on the elastic normal force
+   (MODEL 2.5); the stored moments are cleared out of contact
+------------------------------------------------------------------------- */
 
-  if constexpr (RPR) {
-    double *stored_roll = hist + layout.rolling;
-    double &stored_pivot = hist[layout.pivoting];
-    if (contact) {
-      double roll[3] = {stored_roll[0], stored_roll[1], stored_roll[2]};
-      follow_pair_rotation(roll, n, spin);
-      double rate[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
-      const double pivot_rate = dot3(rate, n);
-      for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
-      moment_spring(roll, p.k_roll, rate, dt, p.mu_roll * out.fne);
-      double pivot = stored_pivot + p.k_pivot * pivot_rate * dt;
-      const double pivot_limit = p.mu_pivot * out.fne;
-      pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
-      for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
-      if (advance) {
-        for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
-        stored_pivot = pivot;
-      }
-    } else if (advance) {
+WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const PairParams &p,
+                                                      double *hist, bool advance,
+                                                      PairForces &out) const
+{
+  double *stored_roll = hist + layout.rolling;
+  double &stored_pivot = hist[layout.pivoting];
+  if (!m.contact) {
+    if (advance) {
       for (int k = 0; k < 3; k++) stored_roll[k] = 0.0;
       stored_pivot = 0.0;
     }
+    return;
+  }
+  const double *n = out.n;
+  double roll[3] = {stored_roll[0], stored_roll[1], stored_roll[2]};
+  follow_pair_rotation(roll, n, m.spin);
+  double rate[3] = {m.wi[0] - m.wj[0], m.wi[1] - m.wj[1], m.wi[2] - m.wj[2]};
+  const double pivot_rate = dot3(rate, n);
+  for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
+  moment_spring(roll, p.k_roll, rate, m.dt, p.mu_roll * out.fne);
+  double pivot = stored_pivot + p.k_pivot * pivot_rate * m.dt;
+  const double pivot_limit = p.mu_pivot * out.fne;
+  pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
+  for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
+  if (advance) {
+    for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
+    stored_pivot = pivot;
   }
 }
 
@@ -869,32 +901,9 @@ void PairWetgran::setup()
 }
 
 /* ----------------------------------------------------------------------
-   Velocity Verlet is stable for an oscillator of angular frequency w while dt < 2/w, with
-   viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
-   masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
-   K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j). Hertz K_N at
-   the given overlap (a length).
+   critical steps of the grains present and of the contacts present
+   (Wetgran::pair_critical_step, wetgran_timestep.h)
 ------------------------------------------------------------------------- */
-
-double PairWetgran::pair_critical_step(const PairParams &p, double mi, double mj, double ri,
-                                       double rj, double overlap) const
-{
-  const double dij = 4.0 * ri * rj / (ri + rj);
-  const double meff = mi * mj / (mi + mj);
-  const double kn = normal_law == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap).stiffness
-                                                   : p.kn;
-  const double zeta = p.damping;
-  double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-  const double ii = INERTIA_FACTOR * mi * ri * ri, ij = INERTIA_FACTOR * mj * rj * rj;
-  if (friction_on) {
-    const double kt = normal_law == NormalLaw::HERTZ ? p.kt_ratio * kn : p.kt;
-    const double inverse_mass = 1.0 / meff + ri * ri / ii + rj * rj / ij;
-    dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
-  }
-  const double k_rotation = std::max(p.k_roll, p.k_pivot);
-  if (k_rotation > 0.0) dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
-  return dt;
-}
 
 double PairWetgran::critical_time_step(int &ci, int &cj, double overlap_fraction) const
 {
@@ -919,8 +928,8 @@ double PairWetgran::critical_time_step(int &ci, int &cj, double overlap_fraction
       const double mi = lightest[2 * i], mj = lightest[2 * j];
       if (mi == none || mj == none) continue;
       const double ri = lightest[2 * i + 1], rj = lightest[2 * j + 1];
-      const double dij = 4.0 * ri * rj / (ri + rj);
-      const double dt = pair_critical_step(params[i * nt + j], mi, mj, ri, rj, overlap * dij);
+      const double dt = pair_critical_step(params[i * nt + j], normal_law, friction_on, mi, mj, ri,
+                                           rj, overlap * pair_diameter(ri, rj));
       if (dt < critical) {
         critical = dt;
         ci = i;
@@ -951,11 +960,12 @@ double PairWetgran::contact_critical_step(double overlap_fraction, double &deepe
         const double ri = radius[i], rj = radius[j];
         const double gap = std::sqrt(dot3(del, del)) - ri - rj;
         if (!in_contact(gap)) continue;
-        const double dij = 4.0 * ri * rj / (ri + rj);
+        const double dij = pair_diameter(ri, rj);
         const double fraction = -gap / dij;
         local[1] = std::max(local[1], fraction);
-        const double dt = pair_critical_step(params[type[i] * nt + type[j]], rmass[i], rmass[j], ri,
-                                             rj, std::max(fraction, overlap_fraction) * dij);
+        const double dt =
+            pair_critical_step(params[type[i] * nt + type[j]], normal_law, friction_on, rmass[i],
+                               rmass[j], ri, rj, std::max(fraction, overlap_fraction) * dij);
         local[0] = std::min(local[0], dt);
       }
     }

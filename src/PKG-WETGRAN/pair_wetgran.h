@@ -55,6 +55,20 @@ namespace Wetgran {
     const double *rmass;
   };
 
+  // The geometry and relative motion of one interacting pair, found once by the kernel and
+  // read by each mechanism.
+  struct PairMotion {
+    double ri = 0.0, rj = 0.0;
+    double rsq = 0.0, r = 0.0, rinv = 0.0;    // |x_j - x_i|^2, |x_j - x_i|, 1/|x_j - x_i|
+    double gap = 0.0;                         // h
+    bool contact = false;                     // h <= 0
+    double dij = 0.0;                         // d_ij
+    double vrel[3] = {0.0, 0.0, 0.0};         // v_j - v_i, with the affine cell motion
+    const double *wi = nullptr, *wj = nullptr;    // angular velocities
+    double dt = 0.0;      // the step the history advances by (0 where it is only read)
+    double spin = 0.0;    // dt n.(omega_i + omega_j)/2, the spin of the pair about n
+  };
+
   // What one pair exerts, as computed by the kernel and reported by single().
   struct PairForces {
     double fn = 0.0;                       // total normal force F_N (positive = repulsive)
@@ -119,9 +133,6 @@ class PairWetgran : public Pair {
   // overlap_fraction d_ij; the largest double when there is no contact. deepest: the largest
   // overlap/d_ij of a contact (0 when none). Collective.
   double contact_critical_step(double overlap_fraction, double &deepest) const;
-  // the critical step of one pair (masses, radii, Hertz K_N at `overlap`, a length)
-  double pair_critical_step(const Wetgran::PairParams &p, double mi, double mj, double ri,
-                            double rj, double overlap) const;
 
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 
@@ -142,6 +153,20 @@ class PairWetgran : public Pair {
   WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::GrainArrays &,
                                const Wetgran::PairParams &, double *, bool,
                                Wetgran::PairForces &) const;
+
+  // the mechanisms interact() adds to `out` (MODEL 2.1-2.5)
+  template <Wetgran::NormalLaw NORMAL>
+  WETGRAN_INLINE double add_normal(const Wetgran::PairMotion &, const Wetgran::PairParams &,
+                                   double, double, double *, bool, Wetgran::PairForces &) const;
+  template <Wetgran::CapillaryLaw CAPILLARY>
+  WETGRAN_INLINE void add_capillary(const Wetgran::PairMotion &, const Wetgran::Bridge &, double,
+                                    Wetgran::PairForces &) const;
+  template <Wetgran::NormalLaw NORMAL>
+  WETGRAN_INLINE void add_tangential(const Wetgran::PairMotion &, const Wetgran::PairParams &,
+                                     double, double, double *, bool, Wetgran::PairForces &) const;
+  WETGRAN_INLINE void add_rolling_pivoting(const Wetgran::PairMotion &,
+                                           const Wetgran::PairParams &, double *, bool,
+                                           Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void single_pair(int, int, const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;

@@ -65,6 +65,39 @@ namespace Wetgran {
     return rupture_distance(b, ri, rj, meniscus_volume(b, ri, rj));
   }
 
+  // The state of a pair's bridge at this evaluation, and its meniscus volume where the force
+  // needs it (0 otherwise).
+  struct BridgeState {
+    bool present = false;
+    double volume = 0.0;
+  };
+
+  // MODEL 2.3: a bridge forms when the pair comes into contact, h <= D_c
+  inline bool bridge_forms(const Bridge &b, double h) { return h <= b.creation; }
+
+  // MODEL 2.3: a bridge of meniscus volume v breaks once h > D_r
+  inline bool bridge_ruptures(const Bridge &b, double ri, double rj, double v, double h)
+  {
+    return h > 0.0 && h > rupture_distance(b, ri, rj, v);
+  }
+
+  // MODEL 2.3 life cycle of the bridge of a pair at gap h (LAW: the capillary law of the
+  // kernel): it forms at contact (bridge_forms), persists while h <= D_r, and ruptures once
+  // h > D_r (bridge_ruptures); `was_present`: the bridge state of the last step. The volume is
+  // found where the force needs it: beyond contact, and for every Soulie force.
+  template <CapillaryLaw LAW>
+  inline BridgeState bridge_life_cycle(const Bridge &b, bool was_present, double ri, double rj,
+                                       double h)
+  {
+    BridgeState s;
+    if (!b.wet) return s;
+    s.present = was_present || bridge_forms(b, h);
+    if (!s.present) return s;
+    if (h > 0.0 || LAW == CapillaryLaw::SOULIE) s.volume = meniscus_volume(b, ri, rj);
+    if (bridge_ruptures(b, ri, rj, s.volume, h)) s.present = false;
+    return s;
+  }
+
   // MODEL 2.3: F_0 = pi d Gamma cos(theta), the capillary force at contact of grains of
   // diameter d (d_ij for unequal grains)
   inline double contact_capillary_force(const Bridge &b, double d)

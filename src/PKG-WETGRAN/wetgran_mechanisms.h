@@ -20,6 +20,12 @@ namespace Wetgran {
   // the analysis computes share)
   inline bool in_contact(double gap) { return gap <= 0.0; }
 
+  // MODEL 1: the pair diameter d_ij = 2 d_i d_j / (d_i + d_j), from the radii
+  inline double pair_diameter(double ri, double rj) { return 4.0 * ri * rj / (ri + rj); }
+
+  // MODEL 1: the reduced mass mu_ij = m_i m_j / (m_i + m_j)
+  inline double reduced_mass(double mi, double mj) { return mi * mj / (mi + mj); }
+
   struct Elastic {
     double force;        // F_Ne
     double stiffness;    // K_N = dF_Ne/d|h|
