@@ -17,6 +17,7 @@
 #include "pair_wetgran.h"
 #include "update.h"
 #include "utils.h"
+#include "wetgran_input.h"
 #include "wetgran_pair_walk.h"
 
 #include <algorithm>
@@ -68,18 +69,12 @@ ComputeWetgranContacts::ComputeWetgranContacts(LAMMPS *lmp, int narg, char **arg
   auto number = [&](int iarg, const std::string &key) {
     if (iarg >= narg)
       utils::missing_cmd_args(FLERR, fmt::format("compute {} {}", STYLE, key), error);
-    if (!utils::is_double(arg[iarg]))
-      error->all(FLERR, "Compute {}: keyword '{}' expects a number, got '{}'", STYLE, key,
-                 arg[iarg]);
-    return std::stod(arg[iarg]);
+    return parse_number(fmt::format("Compute {}", STYLE), key, arg[iarg], error);
   };
   auto integer = [&](int iarg, const std::string &key, int lo) {
     if (iarg >= narg)
       utils::missing_cmd_args(FLERR, fmt::format("compute {} {}", STYLE, key), error);
-    if (!utils::is_integer(arg[iarg]))
-      error->all(FLERR, "Compute {}: keyword '{}' expects an integer, got '{}'", STYLE, key,
-                 arg[iarg]);
-    const int v = std::stoi(arg[iarg]);
+    const int v = parse_integer(fmt::format("Compute {}", STYLE), key, arg[iarg], error);
     if (v < lo)
       error->all(FLERR, "Compute {}: keyword '{}' must be >= {}, got {}", STYLE, key, lo, v);
     return v;

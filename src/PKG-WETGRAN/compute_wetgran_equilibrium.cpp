@@ -23,10 +23,12 @@
 #include "pair_wetgran.h"
 #include "update.h"
 #include "utils.h"
+#include "wetgran_input.h"
 
 #include <cmath>
 
 using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::Wetgran;
 
 static constexpr int NVALUES = 8;    // 4 ratios, satisfied flag, F_1, inertial ratio, I
 
@@ -64,9 +66,7 @@ ComputeWetgranEquilibrium::ComputeWetgranEquilibrium(LAMMPS *lmp, int narg, char
       iarg += 2;
       continue;
     }
-    if (!utils::is_double(word))
-      error->all(FLERR, "Compute wetgran/equilibrium: '{}' expects a number, got '{}'", key, word);
-    const double value = std::stod(word);
+    const double value = parse_number("Compute wetgran/equilibrium", key, word, error);
     if (key == "force" || key == "moment" || key == "stress" || key == "kinetic") {
       if (value <= 0.0)
         error->all(FLERR, "Compute wetgran/equilibrium: '{}' tolerance must be > 0, got {}", key,

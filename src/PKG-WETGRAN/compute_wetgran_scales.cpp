@@ -22,6 +22,7 @@
 #include "update.h"
 #include "utils.h"
 #include "wetgran_capillary.h"
+#include "wetgran_input.h"
 
 #include <cmath>
 
@@ -49,8 +50,8 @@ ComputeWetgranScales::ComputeWetgranScales(LAMMPS *lmp, int narg, char **arg) :
     const std::string key = arg[iarg];
     if (key == "types") {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "compute wetgran/scales types", error);
-      itype = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      jtype = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      itype = parse_integer("Compute wetgran/scales", key, arg[iarg + 1], error);
+      jtype = parse_integer("Compute wetgran/scales", key, arg[iarg + 2], error);
       if (itype < 1 || itype > atom->ntypes || jtype < 1 || jtype > atom->ntypes)
         error->all(FLERR, "Compute wetgran/scales: 'types' {} {} must be in [1, {}]", itype,
                    jtype, atom->ntypes);

@@ -24,12 +24,14 @@
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
+#include "wetgran_input.h"
 
 #include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using namespace LAMMPS_NS::Wetgran;
 
 static constexpr int NVECTOR = 17;    // L(3), dL/dt(3), sigma(3), eps(3), residual(3), I, K_0
 static constexpr const char *AXES = "xyz";
@@ -53,8 +55,8 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
   auto stress_value = [&](int a, const std::string &what, const char *word) {
     if (utils::strmatch(word, "^v_")) {
       target_var[a] = word + 2;
-    } else if (utils::is_double(word)) {
-      target[a] = std::stod(word);
+    } else if (is_number(word)) {
+      target[a] = parse_number("Fix wetgran/cell", what, word, error);
     } else {
       error->all(FLERR, "Fix wetgran/cell: '{}' expects a number or v_name, got '{}'", what, word);
     }
@@ -89,18 +91,14 @@ FixWetgranCell::FixWetgranCell(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "mass") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix wetgran/cell mass", error);
-      if (!utils::is_double(arg[iarg + 1]))
-        error->all(FLERR, "Fix wetgran/cell: 'mass' expects a number, got '{}'", arg[iarg + 1]);
-      cell_mass = std::stod(arg[iarg + 1]);
+      cell_mass = parse_number("Fix wetgran/cell", key, arg[iarg + 1], error);
       if (cell_mass <= 0.0)
         error->all(FLERR, "Fix wetgran/cell: 'mass' must be > 0, got {}", cell_mass);
       mass_given = true;
       iarg += 2;
     } else if (key == "imax") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix wetgran/cell imax", error);
-      if (!utils::is_double(arg[iarg + 1]))
-        error->all(FLERR, "Fix wetgran/cell: 'imax' expects a number, got '{}'", arg[iarg + 1]);
-      imax = std::stod(arg[iarg + 1]);
+      imax = parse_number("Fix wetgran/cell", key, arg[iarg + 1], error);
       if (imax <= 0.0) error->all(FLERR, "Fix wetgran/cell: 'imax' must be > 0, got {}", imax);
       iarg += 2;
     } else {

@@ -26,6 +26,7 @@
 #include "pair_wetgran.h"
 #include "update.h"
 #include "utils.h"
+#include "wetgran_input.h"
 
 #include <algorithm>
 #include <cstring>
@@ -33,6 +34,7 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using namespace LAMMPS_NS::Wetgran;
 
 static constexpr double DEFAULT_FRACTION = 0.25;       // dt / critical step
 static constexpr double DEFAULT_MIN_OVERLAP = 1e-4;    // overlap/d_ij floor of K_N (Hertz)
@@ -49,22 +51,22 @@ FixWetgranTimestep::FixWetgranTimestep(LAMMPS *lmp, int narg, char **arg) :
     critical(0.0), deepest(0.0), dt_set(0.0), last_reset(-1), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix wetgran/timestep", error);
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  nevery = parse_integer("Fix wetgran/timestep", "N", arg[3], error);
   if (nevery <= 0) error->all(FLERR, "Fix wetgran/timestep: N must be > 0, got {}", nevery);
   int iarg = 4;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix wetgran/timestep " + key, error);
     if (key == "fraction") {
-      fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      fraction = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (fraction <= 0.0 || fraction > 1.0)
         error->all(FLERR, "Fix wetgran/timestep: 'fraction' must be in (0, 1], got {}", fraction);
     } else if (key == "overlap") {
-      min_overlap = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      min_overlap = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (min_overlap <= 0.0 || min_overlap >= 1.0)
         error->all(FLERR, "Fix wetgran/timestep: 'overlap' must be in (0, 1), got {}", min_overlap);
     } else if (key == "max") {
-      dt_max = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      dt_max = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (dt_max <= 0.0)
         error->all(FLERR, "Fix wetgran/timestep: 'max' must be > 0, got {}", dt_max);
     } else {

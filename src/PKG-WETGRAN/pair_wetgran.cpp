@@ -17,6 +17,7 @@
 #include "neighbor.h"
 #include "update.h"
 #include "utils.h"
+#include "wetgran_input.h"
 #include "wetgran_mechanisms.h"
 #include "wetgran_timestep.h"
 
@@ -124,19 +125,17 @@ void PairWetgran::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wetgran " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "cutoff") {
-      if (!utils::is_double(value))
-        error->all(FLERR, "Pair style wetgran: 'cutoff' expects a number, got '{}'", value);
-      cutoff_user = std::stod(value);
+      cutoff_user = parse_number("Pair style wetgran", key, value, error);
       if (cutoff_user <= 0.0)
         error->all(FLERR, "Pair style wetgran: 'cutoff' must be > 0, got {}", cutoff_user);
     } else if (key == "dtcheck") {
       if (value == "no") {
         check_overlap = 0.0;
       } else {
-        if (!utils::is_double(value))
+        if (!is_number(value))
           error->all(FLERR, "Pair style wetgran: 'dtcheck' expects an overlap/d or 'no', got '{}'",
                      value);
-        check_overlap = std::stod(value);
+        check_overlap = parse_number("Pair style wetgran", key, value, error);
         if (check_overlap <= 0.0 || check_overlap >= 1.0)
           error->all(FLERR, "Pair style wetgran: 'dtcheck' overlap/d must be in (0, 1), got {}",
                      check_overlap);

@@ -8,6 +8,7 @@
 #include "error.h"
 #include "math_const.h"
 #include "utils.h"
+#include "wetgran_input.h"
 
 #include <algorithm>
 
@@ -51,11 +52,7 @@ class Reader {
   {
     if (done())
       error->all(FLERR, "Pair wetgran: {}: missing value after '{} {}'", where, group, key);
-    const std::string &word = words[pos++];
-    if (!utils::is_double(word))
-      error->all(FLERR, "Pair wetgran: {}: '{} {}' expects a number, got '{}'", where, group, key,
-                 word);
-    return std::stod(word);
+    return parse_number("Pair wetgran: " + where, group + " " + key, words[pos++], error);
   }
 
   // the literal keyword `key` must come next inside group `group`
@@ -69,7 +66,7 @@ class Reader {
                  word);
   }
 
-  bool next_is_number() const { return !done() && utils::is_double(words[pos]); }
+  bool next_is_number() const { return !done() && is_number(words[pos]); }
   bool next_is(const std::string &key) const { return !done() && words[pos] == key; }
 
   void warn(const std::string &msg) const

@@ -330,7 +330,7 @@ TEST(Contacts, Errors)
   EXPECT_NE(contacts_error("bogus").find("Compute wetgran/contacts: unknown keyword 'bogus'"),
             std::string::npos);
   EXPECT_NE(contacts_error("tolerance abc")
-                .find("Compute wetgran/contacts: keyword 'tolerance' expects a number, got 'abc'"),
+                .find("Compute wetgran/contacts: 'tolerance' expects a number, got 'abc'"),
             std::string::npos);
   EXPECT_NE(contacts_error("tolerance -1")
                 .find("Compute wetgran/contacts: keyword 'tolerance' must be >= 0, got -1"),

@@ -112,6 +112,13 @@ TEST(Scales, Errors)
   EXPECT_NE(msg.find("unknown keyword 'size'"), std::string::npos) << msg;
   msg = error_message([](Sim &s) {
     two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
+    s.cmd("compute sc all wetgran/scales types one 1");
+  });
+  EXPECT_NE(msg.find("Compute wetgran/scales: 'types' expects an integer, got 'one'"),
+            std::string::npos)
+      << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, 1e-3 * D, "normal hertz E 70e9 nu 0.3");
     s.cmd("pair_style zero 1e-4");
     s.cmd("pair_coeff * *");
     s.cmd("compute sc all wetgran/scales");

@@ -185,6 +185,9 @@ TEST(Timestep, BadInputIsRefused)
       {"fix dt all wetgran/timestep 0", "N must be > 0, got 0"},
       {"fix dt all wetgran/timestep 10 fraction 1.5", "'fraction' must be in (0, 1], got 1.5"},
       {"fix dt all wetgran/timestep 10 skin 2", "unknown keyword 'skin'"},
+      {"fix dt all wetgran/timestep 10 fraction abc",
+       "Fix wetgran/timestep: 'fraction' expects a number, got 'abc'"},
+      {"fix dt all wetgran/timestep 1.5", "Fix wetgran/timestep: 'N' expects an integer, got '1.5'"},
       {"pair_style gran/hertz/history 1e5 NULL 0 NULL 0.3 0\npair_coeff * *\n"
        "fix dt all wetgran/timestep 10\nrun 1",
        "requires pair_style wetgran"}};
