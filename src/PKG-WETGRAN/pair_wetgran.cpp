@@ -41,6 +41,12 @@ static constexpr double CHECK_OVERLAP = 0.01;
 static constexpr double DT_WARN_FRACTION = 1.0;
 static constexpr double DT_ERROR_FRACTION = 3.0;
 
+// first word of the pair's restart record: "WG" and the record version 2 (records of the
+// versions before began with the cutoff, a double)
+static constexpr int RESTART_VERSION = 0x57470002;
+// the longest history layout signature a restart record can hold (all slots: about 120)
+static constexpr int MAX_SIGNATURE = 4096;
+
 static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX_ID) + "_DUMMY";
 
 /* ---------------------------------------------------------------------- */
@@ -48,7 +54,7 @@ static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX
 PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
     check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), time_step_checked(false),
-    surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
+    cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
     rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
     smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
@@ -82,9 +88,7 @@ PairWetgran::~PairWetgran()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(cut);
-    memory->destroy(surface_tension);
-    memory->destroy(damping_ratio);
-    memory->destroy(friction_coeff);
+    for (auto &a : adapted) memory->destroy(a.values);
   }
 }
 
@@ -97,13 +101,18 @@ void PairWetgran::allocate()
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(cut, n, n, "pair:cut");
-  memory->create(surface_tension, n, n, "pair:surface_tension");
-  memory->create(damping_ratio, n, n, "pair:damping_ratio");
-  memory->create(friction_coeff, n, n, "pair:friction_coeff");
+  for (auto &a : adapted) memory->destroy(a.values);
+  adapted.clear();
+  for (const auto &f : coeff_fields()) {
+    if (!f.adapt) continue;
+    adapted.push_back({&f, nullptr});
+    memory->create(adapted.back().values, n, n, fmt::format("pair:{}", f.adapt).c_str());
+  }
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      cut[i][j] = surface_tension[i][j] = damping_ratio[i][j] = friction_coeff[i][j] = 0.0;
+      cut[i][j] = 0.0;
+      for (auto &a : adapted) a.values[i][j] = 0.0;
     }
   coeffs.assign(n * n, Coeff());
   params.assign(n * n, PairParams());
@@ -189,25 +198,14 @@ void PairWetgran::coeff(int narg, char **arg)
   std::vector<std::string> seen;
   parse_groups(words, first, c, seen, fmt::format("pair_coeff {} {}", arg[0], arg[1]), error);
 
-  if (c.normal == NormalLaw::UNSET)
-    error->all(FLERR,
-               "Pair wetgran: pair_coeff {} {} needs a 'normal' group (normal hertz E <E> nu "
-               "<nu> or normal linear kn <K_N>)",
-               arg[0], arg[1]);
-  if (c.normal == NormalLaw::HERTZ && c.kt_mode == TangentialStiffness::CONSTANT)
-    error->all(FLERR,
-               "Pair wetgran: pair_coeff {} {}: 'friction kt' needs 'normal linear'; "
-               "with 'normal hertz' K_T follows K_N, set its ratio with 'friction ktratio'",
-               arg[0], arg[1]);
+  const std::string invalid = coeff_error(c);
+  if (!invalid.empty()) error->all(FLERR, "Pair wetgran: pair_coeff {} {}: {}", arg[0], arg[1], invalid);
 
   int count = 0;
   const int nt = atom->ntypes + 1;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = std::max(jlo, i); j <= jhi; j++) {
-      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
-      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
-      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
-      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+      set_coeff(i, j, c);
       setflag[i][j] = 1;
       count++;
     }
@@ -475,7 +473,10 @@ double PairWetgran::init_one(int i, int j)
                "types, give each type pair (wildcards allowed)",
                i, j);
   const int nt = atom->ntypes + 1;
-  const Coeff &c = coeffs[i * nt + j];
+  // with the values fix adapt may have changed since pair_coeff checked them
+  const Coeff c = adapted_coeff(i, j);
+  const std::string invalid = coeff_error(c);
+  if (!invalid.empty()) error->all(FLERR, "Pair wetgran: types {} {}: {}", i, j, invalid);
   PairParams p;
 
   if (c.normal == NormalLaw::HERTZ) {
@@ -493,23 +494,8 @@ double PairWetgran::init_one(int i, int j)
         : c.kt_mode == TangentialStiffness::RATIO     ? c.kt * c.kn
                                                       : c.kn;
   }
-  // values fix adapt may have changed since pair_coeff checked them
-  if (damping_ratio[i][j] < 0.0 || damping_ratio[i][j] >= 1.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: damping {} must be in [0, 1)", i, j,
-               damping_ratio[i][j]);
-  if (!c.damped && damping_ratio[i][j] != 0.0)
-    error->all(FLERR,
-               "Pair wetgran: types {} {}: damping is 'none' (no damping history), but fix adapt "
-               "set it to {}; give 'damping 0' to start undamped and adapt it",
-               i, j, damping_ratio[i][j]);
-  if (friction_coeff[i][j] < 0.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: friction coefficient {} must be >= 0", i, j,
-               friction_coeff[i][j]);
-  if (surface_tension[i][j] < 0.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: surface tension {} must be >= 0", i, j,
-               surface_tension[i][j]);
-  p.damping = c.damped ? damping_ratio[i][j] : 0.0;
-  p.mu = c.friction ? friction_coeff[i][j] : 0.0;
+  p.damping = c.damped ? c.damping : 0.0;
+  p.mu = c.friction ? c.mu : 0.0;
   if (c.rolling) {
     p.mu_roll = c.mu_roll;
     p.k_roll = c.k_roll;
@@ -521,7 +507,7 @@ double PairWetgran::init_one(int i, int j)
   Bridge &b = p.bridge;
   b.wet = c.capillary != CapillaryLaw::NONE;
   if (b.wet) {
-    b.gamma = surface_tension[i][j];
+    b.gamma = c.surface_tension;
     b.theta = c.contact_angle;
     b.cos_theta = std::cos(c.contact_angle);
     b.volume = c.volume;
@@ -1128,9 +1114,8 @@ void PairWetgran::transfer_history(double *source, double *target, int /*itype*/
 void *PairWetgran::extract(const char *str, int &dim)
 {
   dim = 2;
-  if (strcmp(str, "gamma") == 0) return (void *) surface_tension;
-  if (strcmp(str, "damping") == 0) return (void *) damping_ratio;
-  if (strcmp(str, "mu") == 0) return (void *) friction_coeff;
+  for (auto &a : adapted)
+    if (strcmp(str, a.field->adapt) == 0) return (void *) a.values;
   return nullptr;
 }
 
@@ -1140,22 +1125,21 @@ void PairWetgran::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   const int nt = atom->ntypes + 1;
-  double buf[COEFF_PACKED_SIZE];
+  std::vector<double> buf(packed_size());
   for (int i = 1; i < nt; i++) {
     for (int j = i; j < nt; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (!setflag[i][j]) continue;
-      Coeff c = coeffs[i * nt + j];
-      c.surface_tension = surface_tension[i][j];
-      c.damping = damping_ratio[i][j];
-      c.mu = friction_coeff[i][j];
-      pack(c, buf);
-      fwrite(buf, sizeof(double), COEFF_PACKED_SIZE, fp);
+      pack(adapted_coeff(i, j), buf.data());
+      fwrite(buf.data(), sizeof(double), buf.size(), fp);
     }
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the coefficients are checked as pair_coeff checks them: a corrupt record
+   is refused, naming the type pair and the value
+------------------------------------------------------------------------- */
 
 void PairWetgran::read_restart(FILE *fp)
 {
@@ -1163,19 +1147,22 @@ void PairWetgran::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   const int nt = atom->ntypes + 1;
-  double buf[COEFF_PACKED_SIZE];
+  std::vector<double> buf(packed_size());
   for (int i = 1; i < nt; i++) {
     for (int j = i; j < nt; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j] != 0 && setflag[i][j] != 1)
+        error->all(FLERR, "Pair wetgran: restart file: types {} {}: corrupt record (flag {})", i,
+                   j, setflag[i][j]);
       if (!setflag[i][j]) continue;
-      if (me == 0) utils::sfread(FLERR, buf, sizeof(double), COEFF_PACKED_SIZE, fp, nullptr, error);
-      MPI_Bcast(buf, COEFF_PACKED_SIZE, MPI_DOUBLE, 0, world);
-      const Coeff c = unpack(buf);
-      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
-      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
-      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
-      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+      if (me == 0) utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
+      MPI_Bcast(buf.data(), buf.size(), MPI_DOUBLE, 0, world);
+      Coeff c;
+      const std::string invalid = unpack(buf.data(), c);
+      if (!invalid.empty())
+        error->all(FLERR, "Pair wetgran: restart file: types {} {}: {}", i, j, invalid);
+      set_coeff(i, j, c);
     }
   }
 }
@@ -1184,6 +1171,9 @@ void PairWetgran::read_restart(FILE *fp)
 
 void PairWetgran::write_restart_settings(FILE *fp)
 {
+  const int version = RESTART_VERSION, nvalues = packed_size();
+  fwrite(&version, sizeof(int), 1, fp);
+  fwrite(&nvalues, sizeof(int), 1, fp);
   fwrite(&cutoff_user, sizeof(double), 1, fp);
   fwrite(&check_overlap, sizeof(double), 1, fp);
   const std::string signature = layout.signature();
@@ -1196,6 +1186,16 @@ void PairWetgran::write_restart_settings(FILE *fp)
 
 void PairWetgran::read_restart_settings(FILE *fp)
 {
+  int head[2] = {0, 0};    // version, values per type pair
+  if (comm->me == 0) utils::sfread(FLERR, head, sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(head, 2, MPI_INT, 0, world);
+  if (head[0] != RESTART_VERSION || head[1] != packed_size())
+    error->all(FLERR,
+               "Pair wetgran: the restart file holds no pair wetgran record of this version "
+               "(version word {:#x}, {} values per type pair; expected {:#x}, {}): written by "
+               "another WETGRAN version, or corrupt; write it again with this version",
+               static_cast<unsigned>(head[0]), head[1], static_cast<unsigned>(RESTART_VERSION),
+               packed_size());
   int n = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &cutoff_user, sizeof(double), 1, fp, nullptr, error);
@@ -1205,10 +1205,36 @@ void PairWetgran::read_restart_settings(FILE *fp)
   MPI_Bcast(&cutoff_user, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_overlap, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  // the checks of pair_style wetgran (settings())
+  if (!(cutoff_user >= 0.0) || !(check_overlap >= 0.0 && check_overlap < 1.0) || n < 0 ||
+      n > MAX_SIGNATURE)
+    error->all(FLERR,
+               "Pair wetgran: restart file: corrupt settings (cutoff {}, dtcheck {}, history "
+               "layout of {} characters)",
+               cutoff_user, check_overlap, n);
   restart_layout.assign(n, ' ');
   if (comm->me == 0 && n > 0)
     utils::sfread(FLERR, &restart_layout[0], sizeof(char), n, fp, nullptr, error);
   if (n > 0) MPI_Bcast(&restart_layout[0], n, MPI_CHAR, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   the Coeff of a type pair with the values fix adapt changes, and setting
+   both from one Coeff
+------------------------------------------------------------------------- */
+
+Coeff PairWetgran::adapted_coeff(int i, int j) const
+{
+  Coeff c = coeffs[i * (atom->ntypes + 1) + j];
+  for (const auto &a : adapted) a.field->set(c, a.values[i][j]);
+  return c;
+}
+
+void PairWetgran::set_coeff(int i, int j, const Coeff &c)
+{
+  const int nt = atom->ntypes + 1;
+  coeffs[i * nt + j] = coeffs[j * nt + i] = c;
+  for (auto &a : adapted) a.values[i][j] = a.values[j][i] = a.field->get(c);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1216,5 +1242,6 @@ void PairWetgran::read_restart_settings(FILE *fp)
 double PairWetgran::memory_usage()
 {
   const double nt = atom->ntypes + 1;
-  return Pair::memory_usage() + nt * nt * (sizeof(Coeff) + sizeof(PairParams) + 4 * sizeof(double));
+  return Pair::memory_usage() +
+      nt * nt * (sizeof(Coeff) + sizeof(PairParams) + (adapted.size() + 1) * sizeof(double));
 }

@@ -143,6 +143,8 @@ class PairWetgran : public Pair {
   double rupture_range(double, double) const;
   void update_history_fix();
   void check_time_step();
+  Wetgran::Coeff adapted_coeff(int, int) const;
+  void set_coeff(int, int, const Wetgran::Coeff &);
   [[noreturn]] void coincident_centres(int, int) const;
   [[noreturn]] void non_finite_force(int, int, double, double) const;
 
@@ -190,9 +192,13 @@ class PairWetgran : public Pair {
 
   std::vector<Wetgran::Coeff> coeffs;         // [i*(ntypes+1)+j], as given by pair_coeff
   std::vector<Wetgran::PairParams> params;    // [i*(ntypes+1)+j], derived in init_one
-  double **surface_tension;                   // Gamma per type pair (fix adapt: "gamma")
-  double **damping_ratio;                     // zeta per type pair (fix adapt: "damping")
-  double **friction_coeff;                    // mu per type pair (fix adapt: "mu")
+  // the fields fix adapt may change (CoeffField::adapt), each a per type pair array
+  // [i][j] that extract() hands out; coeffs holds the values pair_coeff gave
+  struct Adapted {
+    const Wetgran::CoeffField *field;
+    double **values;
+  };
+  std::vector<Adapted> adapted;
   double **cut;
 
   Wetgran::NormalLaw normal_law;

@@ -11,16 +11,212 @@
 #include "wetgran_input.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::Wetgran;
 using MathConst::DEG2RAD;
+using MathConst::RAD2DEG;
 
 // a contact angle below this many degrees, other than 0, was probably given in radians
 static constexpr double RADIAN_LIKE_DEGREES = 2.0;
 
 static constexpr const char *GROUPS[] = {"normal",  "damping",  "friction",
                                          "rolling", "pivoting", "capillary"};
+
+static constexpr double INF = std::numeric_limits<double>::infinity();    // no bound
+
+/* ----------------------------------------------------------------------
+   the fields of Coeff (doc/pair_wetgran.rst), in the order of restart files
+------------------------------------------------------------------------- */
+
+namespace {
+bool always(const Coeff &)
+{
+  return true;
+}
+bool hertz(const Coeff &c)
+{
+  return c.normal == NormalLaw::HERTZ;
+}
+bool linear(const Coeff &c)
+{
+  return c.normal == NormalLaw::LINEAR;
+}
+bool wet(const Coeff &c)
+{
+  return c.capillary != CapillaryLaw::NONE;
+}
+
+// clang-format off
+// a field as a double, for the table
+#define WETGRAN_REAL(member) \
+  [](const Coeff &c) { return c.member; }, \
+  [](Coeff &c, double v) { c.member = v; }
+#define WETGRAN_FLAG(member) \
+  [](const Coeff &c) { return c.member ? 1.0 : 0.0; }, \
+  [](Coeff &c, double v) { c.member = v != 0.0; }
+#define WETGRAN_CHOICE(member, type) \
+  [](const Coeff &c) { return static_cast<double>(c.member); }, \
+  [](Coeff &c, double v) { c.member = static_cast<type>(static_cast<int>(v)); }
+
+const std::vector<CoeffField> FIELDS = {
+  // group, key, type, fix adapt name, get and set, applies, lo, hi, lo_closed, hi_closed, shown
+  {"normal", "", FieldType::CHOICE, nullptr, WETGRAN_CHOICE(normal, NormalLaw), always,
+   0, 2, true, true, 1.0},
+  {"normal hertz", "E", FieldType::REAL, nullptr, WETGRAN_REAL(youngs_modulus), hertz,
+   0.0, INF, false, false, 1.0},
+  {"normal hertz", "nu", FieldType::REAL, nullptr, WETGRAN_REAL(poisson_ratio), hertz,
+   -1.0, 0.5, false, true, 1.0},
+  {"normal linear", "kn", FieldType::REAL, nullptr, WETGRAN_REAL(kn), linear,
+   0.0, INF, false, false, 1.0},
+  {"damping", "", FieldType::FLAG, nullptr, WETGRAN_FLAG(damped), always, 0, 1, true, true, 1.0},
+  {"damping", "zeta", FieldType::REAL, "damping", WETGRAN_REAL(damping),
+   [](const Coeff &c) { return c.damped; }, 0.0, 1.0, true, false, 1.0},
+  {"friction", "", FieldType::FLAG, nullptr, WETGRAN_FLAG(friction), always, 0, 1, true, true, 1.0},
+  {"friction", "mu", FieldType::REAL, "mu", WETGRAN_REAL(mu),
+   [](const Coeff &c) { return c.friction; }, 0.0, INF, true, false, 1.0},
+  {"friction", "kt mode", FieldType::CHOICE, nullptr, WETGRAN_CHOICE(kt_mode, TangentialStiffness),
+   always, 0, 2, true, true, 1.0},
+  {"friction", "kt", FieldType::REAL, nullptr, WETGRAN_REAL(kt),
+   [](const Coeff &c) { return c.kt_mode != TangentialStiffness::DEFAULT_RATIO; },
+   0.0, INF, false, false, 1.0},
+  {"rolling", "", FieldType::FLAG, nullptr, WETGRAN_FLAG(rolling), always, 0, 1, true, true, 1.0},
+  {"rolling", "mu", FieldType::REAL, nullptr, WETGRAN_REAL(mu_roll),
+   [](const Coeff &c) { return c.rolling; }, 0.0, INF, true, false, 1.0},
+  {"rolling", "k", FieldType::REAL, nullptr, WETGRAN_REAL(k_roll),
+   [](const Coeff &c) { return c.rolling; }, 0.0, INF, true, false, 1.0},
+  {"pivoting", "", FieldType::FLAG, nullptr, WETGRAN_FLAG(pivoting), always, 0, 1, true, true, 1.0},
+  {"pivoting", "mu", FieldType::REAL, nullptr, WETGRAN_REAL(mu_pivot),
+   [](const Coeff &c) { return c.pivoting; }, 0.0, INF, true, false, 1.0},
+  {"pivoting", "k", FieldType::REAL, nullptr, WETGRAN_REAL(k_pivot),
+   [](const Coeff &c) { return c.pivoting; }, 0.0, INF, true, false, 1.0},
+  {"capillary", "", FieldType::CHOICE, nullptr, WETGRAN_CHOICE(capillary, CapillaryLaw), always,
+   0, 2, true, true, 1.0},
+  {"capillary", "gamma", FieldType::REAL, "gamma", WETGRAN_REAL(surface_tension), wet,
+   0.0, INF, true, false, 1.0},
+  {"capillary", "theta", FieldType::REAL, nullptr, WETGRAN_REAL(contact_angle), wet,
+   0.0, 90.0, true, false, RAD2DEG},
+  {"capillary", "volume", FieldType::REAL, nullptr, WETGRAN_REAL(volume), wet,
+   0.0, INF, false, false, 1.0},
+  {"capillary", "scaled", FieldType::FLAG, nullptr, WETGRAN_FLAG(scaled_volume), always,
+   0, 1, true, true, 1.0},
+  // R_min of the scaling, 0: the smallest radius present
+  {"capillary", "scaled R_min", FieldType::REAL, nullptr, WETGRAN_REAL(scaled_rmin), wet,
+   0.0, INF, true, false, 1.0},
+  {"capillary", "rupture rule", FieldType::CHOICE, nullptr, WETGRAN_CHOICE(rupture, RuptureRule),
+   always, 0, 3, true, true, 1.0},
+  {"capillary", "rupture", FieldType::REAL, nullptr, WETGRAN_REAL(rupture_distance),
+   [](const Coeff &c) { return wet(c) && c.rupture == RuptureRule::VALUE; },
+   0.0, INF, false, false, 1.0},
+  {"capillary", "creation", FieldType::REAL, nullptr, WETGRAN_REAL(creation_distance), wet,
+   0.0, INF, true, false, 1.0},
+};
+// clang-format on
+
+#undef WETGRAN_REAL
+#undef WETGRAN_FLAG
+#undef WETGRAN_CHOICE
+
+const char *capillary_name(CapillaryLaw law)
+{
+  return law == CapillaryLaw::SOULIE ? "soulie" : law == CapillaryLaw::MAUGIS ? "maugis" : "none";
+}
+
+// the allowed values of a REAL field, as the messages write them
+std::string range_text(const CoeffField &f)
+{
+  const std::string unit = f.shown == 1.0 ? "" : " degrees";
+  if (f.hi == INF) return fmt::format("{} {}", f.lo_closed ? ">=" : ">", f.lo);
+  return fmt::format("in {}{}, {}{}{}", f.lo_closed ? "[" : "(", f.lo, f.hi,
+                     f.hi_closed ? "]" : ")", unit);
+}
+}    // namespace
+
+const std::vector<CoeffField> &Wetgran::coeff_fields()
+{
+  return FIELDS;
+}
+
+const CoeffField *Wetgran::find_field(const std::string &group, const std::string &key)
+{
+  for (const auto &f : FIELDS)
+    if (group == f.group && key == f.key) return &f;
+  return nullptr;
+}
+
+std::string Wetgran::field_name(const CoeffField &f, const Coeff &c)
+{
+  std::string group = f.group;
+  if (group == "capillary") group += std::string(" ") + capillary_name(c.capillary);
+  std::string key = f.key;
+  if (group == "friction" && key == "kt" && c.kt_mode == TangentialStiffness::RATIO)
+    key = "ktratio";
+  return key.empty() ? group : group + " " + key;
+}
+
+std::string Wetgran::field_error(const CoeffField &f, const Coeff &c, double value)
+{
+  const bool above = f.lo_closed ? value >= f.lo : value > f.lo;
+  // no upper bound admits inf (fix adapt may drive a value there); NaN fails both tests
+  const bool below = f.hi == INF ? value == value : f.hi_closed ? value <= f.hi : value < f.hi;
+  if (f.type == FieldType::REAL) {
+    if (above && below) return "";
+    return fmt::format("'{}' must be {}, got {}", field_name(f, c), range_text(f), value);
+  }
+  if (above && below && value == std::floor(value)) return "";
+  return fmt::format("'{}' must be {} (an integer in [{}, {}]), got {}", field_name(f, c),
+                     f.type == FieldType::FLAG ? "a flag" : "a choice", f.lo, f.hi, value);
+}
+
+std::string Wetgran::coeff_error(const Coeff &c)
+{
+  if (c.normal == NormalLaw::UNSET)
+    return "needs a 'normal' group (normal hertz E <E> nu <nu> or normal linear kn <K_N>)";
+  for (const auto &f : FIELDS) {
+    if (!f.applies(c)) continue;
+    const std::string msg = field_error(f, c, f.get(c) * f.shown);
+    if (!msg.empty()) return msg;
+  }
+  if (c.normal == NormalLaw::HERTZ && c.kt_mode == TangentialStiffness::CONSTANT)
+    return "'friction kt' needs 'normal linear'; with 'normal hertz' K_T follows K_N, set its "
+           "ratio with 'friction ktratio'";
+  if (!c.damped && c.damping != 0.0)
+    return fmt::format("damping is 'none' (no damping history), but its ratio is {} (fix "
+                       "adapt?); give 'damping 0' to start undamped and adapt it",
+                       c.damping);
+  if (wet(c) && c.rupture == RuptureRule::VALUE && c.creation_distance > c.rupture_distance)
+    return fmt::format("'{} creation' distance {} exceeds the rupture distance {}",
+                       field_name(*find_field("capillary", ""), c), c.creation_distance,
+                       c.rupture_distance);
+  return "";
+}
+
+int Wetgran::packed_size()
+{
+  return static_cast<int>(FIELDS.size());
+}
+
+void Wetgran::pack(const Coeff &c, double *buf)
+{
+  for (size_t m = 0; m < FIELDS.size(); m++) buf[m] = FIELDS[m].get(c);
+}
+
+std::string Wetgran::unpack(const double *buf, Coeff &c)
+{
+  c = Coeff();
+  for (size_t m = 0; m < FIELDS.size(); m++) {
+    const CoeffField &f = FIELDS[m];
+    // flags and choices are checked before they become enum values
+    if (f.type != FieldType::REAL) {
+      const std::string msg = field_error(f, c, buf[m]);
+      if (!msg.empty()) return msg;
+    }
+    f.set(c, buf[m]);
+  }
+  return coeff_error(c);
+}
 
 bool Wetgran::is_group_keyword(const std::string &word)
 {
@@ -66,6 +262,13 @@ class Reader {
                  word);
   }
 
+  // value (in input units) of the field `key` of `group` must be in its range (coeff_fields())
+  void check(const std::string &group, const std::string &key, const Coeff &c, double value) const
+  {
+    const std::string msg = field_error(*find_field(group, key), c, value);
+    if (!msg.empty()) fail(msg);
+  }
+
   bool next_is_number() const { return !done() && is_number(words[pos]); }
   bool next_is(const std::string &key) const { return !done() && words[pos] == key; }
 
@@ -100,13 +303,11 @@ void parse_normal(Reader &in, Coeff &c)
         in.fail(fmt::format("'{}' given twice in 'normal hertz'", key));
       if (key == "E") {
         c.youngs_modulus = in.number("normal hertz", "E");
-        if (c.youngs_modulus <= 0.0)
-          in.fail(fmt::format("'normal hertz E' must be > 0, got {}", c.youngs_modulus));
+        in.check("normal hertz", "E", c, c.youngs_modulus);
         have_e = true;
       } else {
         c.poisson_ratio = in.number("normal hertz", "nu");
-        if (c.poisson_ratio <= -1.0 || c.poisson_ratio > 0.5)
-          in.fail(fmt::format("'normal hertz nu' must be in (-1, 0.5], got {}", c.poisson_ratio));
+        in.check("normal hertz", "nu", c, c.poisson_ratio);
         have_nu = true;
       }
     }
@@ -116,7 +317,7 @@ void parse_normal(Reader &in, Coeff &c)
     c.normal = NormalLaw::LINEAR;
     in.expect("normal linear", "kn");
     c.kn = in.number("normal linear", "kn");
-    if (c.kn <= 0.0) in.fail(fmt::format("'normal linear kn' must be > 0, got {}", c.kn));
+    in.check("normal linear", "kn", c, c.kn);
   } else {
     in.fail(fmt::format("unknown normal law '{}' (expected hertz or linear)", law));
   }
@@ -131,8 +332,7 @@ void parse_damping(Reader &in, Coeff &c)
     return;
   }
   c.damping = in.number("damping", "zeta");
-  if (c.damping < 0.0 || c.damping >= 1.0)
-    in.fail(fmt::format("'damping' must be in [0, 1), got {}", c.damping));
+  in.check("damping", "zeta", c, c.damping);
 }
 
 void parse_friction(Reader &in, Coeff &c)
@@ -145,23 +345,24 @@ void parse_friction(Reader &in, Coeff &c)
     return;
   }
   c.mu = in.number("friction", "mu");
-  if (c.mu < 0.0) in.fail(fmt::format("'friction' coefficient must be >= 0, got {}", c.mu));
+  in.check("friction", "mu", c, c.mu);
   if (in.next_is("kt")) {
     in.next_word("kt");
     c.kt_mode = TangentialStiffness::CONSTANT;
     c.kt = in.number("friction", "kt");
-    if (c.kt <= 0.0) in.fail(fmt::format("'friction kt' must be > 0, got {}", c.kt));
+    in.check("friction", "kt", c, c.kt);
   } else if (in.next_is("ktratio")) {
     in.next_word("ktratio");
     c.kt_mode = TangentialStiffness::RATIO;
     c.kt = in.number("friction", "ktratio");
-    if (c.kt <= 0.0) in.fail(fmt::format("'friction ktratio' must be > 0, got {}", c.kt));
+    in.check("friction", "kt", c, c.kt);
   }
   if (in.next_is("kt") || in.next_is("ktratio"))
     in.fail("'friction' takes only one of 'kt' and 'ktratio'");
 }
 
-void parse_resistance(Reader &in, const std::string &group, bool &on, double &mu, double &k)
+void parse_resistance(Reader &in, const std::string &group, const Coeff &c, bool &on, double &mu,
+                      double &k)
 {
   mu = k = 0.0;
   on = !in.next_is("none");
@@ -170,10 +371,10 @@ void parse_resistance(Reader &in, const std::string &group, bool &on, double &mu
     return;
   }
   mu = in.number(group, "mu");
-  if (mu < 0.0) in.fail(fmt::format("'{}' coefficient (a length) must be >= 0, got {}", group, mu));
+  in.check(group, "mu", c, mu);
   in.expect(group, "k");
   k = in.number(group, "k");
-  if (k < 0.0) in.fail(fmt::format("'{} k' must be >= 0, got {}", group, k));
+  in.check(group, "k", c, k);
 }
 
 void parse_capillary(Reader &in, Coeff &c)
@@ -206,20 +407,18 @@ void parse_capillary(Reader &in, Coeff &c)
     seen.push_back(key);
     if (key == "gamma") {
       c.surface_tension = in.number(group, key);
-      if (c.surface_tension < 0.0)
-        in.fail(fmt::format("'{} gamma' must be >= 0, got {}", group, c.surface_tension));
+      in.check("capillary", key, c, c.surface_tension);
       have_gamma = true;
     } else if (key == "theta") {
       const double degrees = in.number(group, key);
-      if (degrees < 0.0 || degrees >= 90.0)
-        in.fail(fmt::format("'{} theta' must be in [0, 90) degrees, got {}", group, degrees));
+      in.check("capillary", key, c, degrees);
       c.contact_angle = degrees * DEG2RAD;
       have_theta = true;
       if (degrees > 0.0 && degrees < RADIAN_LIKE_DEGREES)
         in.warn(fmt::format("'{} theta' is in degrees; {} looks like radians", group, degrees));
     } else if (key == "volume") {
       c.volume = in.number(group, key);
-      if (c.volume <= 0.0) in.fail(fmt::format("'{} volume' must be > 0, got {}", group, c.volume));
+      in.check("capillary", key, c, c.volume);
       have_volume = true;
     } else if (key == "scaled") {
       c.scaled_volume = true;
@@ -232,9 +431,7 @@ void parse_capillary(Reader &in, Coeff &c)
       if (in.next_is_number()) {
         c.rupture = RuptureRule::VALUE;
         c.rupture_distance = in.number(group, key);
-        if (c.rupture_distance <= 0.0)
-          in.fail(
-              fmt::format("'{} rupture' distance must be > 0, got {}", group, c.rupture_distance));
+        in.check("capillary", key, c, c.rupture_distance);
       } else {
         const std::string rule = in.next_word("rule after 'rupture'");
         if (rule == "willett")
@@ -250,9 +447,7 @@ void parse_capillary(Reader &in, Coeff &c)
       }
     } else if (key == "creation") {
       c.creation_distance = in.number(group, key);
-      if (c.creation_distance < 0.0)
-        in.fail(
-            fmt::format("'{} creation' distance must be >= 0, got {}", group, c.creation_distance));
+      in.check("capillary", key, c, c.creation_distance);
     } else {
       in.fail(fmt::format("unknown keyword '{}' in '{}'", key, group));
     }
@@ -260,9 +455,6 @@ void parse_capillary(Reader &in, Coeff &c)
   if (!have_gamma) in.fail(fmt::format("'{}' requires 'gamma <surface tension>'", group));
   if (!have_theta) in.fail(fmt::format("'{}' requires 'theta <contact angle>'", group));
   if (!have_volume) in.fail(fmt::format("'{}' requires 'volume <meniscus volume>'", group));
-  if (c.rupture == RuptureRule::VALUE && c.creation_distance > c.rupture_distance)
-    in.fail(fmt::format("'{} creation' distance {} exceeds the rupture distance {}", group,
-                        c.creation_distance, c.rupture_distance));
 }
 
 }    // namespace
@@ -288,77 +480,13 @@ void Wetgran::parse_groups(const std::vector<std::string> &words, size_t first, 
     else if (group == "friction")
       parse_friction(in, c);
     else if (group == "rolling")
-      parse_resistance(in, group, c.rolling, c.mu_roll, c.k_roll);
+      parse_resistance(in, group, c, c.rolling, c.mu_roll, c.k_roll);
     else if (group == "pivoting")
-      parse_resistance(in, group, c.pivoting, c.mu_pivot, c.k_pivot);
+      parse_resistance(in, group, c, c.pivoting, c.mu_pivot, c.k_pivot);
     else
       parse_capillary(in, c);
 
     if (!in.done() && !is_group_keyword(in.peek()))
       in.fail(fmt::format("unknown keyword '{}' after group '{}'", in.peek(), group));
   }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void Wetgran::pack(const Coeff &c, double *buf)
-{
-  int m = 0;
-  buf[m++] = static_cast<double>(c.normal);
-  buf[m++] = c.youngs_modulus;
-  buf[m++] = c.poisson_ratio;
-  buf[m++] = c.kn;
-  buf[m++] = c.damped ? 1.0 : 0.0;
-  buf[m++] = c.damping;
-  buf[m++] = c.friction ? 1.0 : 0.0;
-  buf[m++] = c.mu;
-  buf[m++] = static_cast<double>(c.kt_mode);
-  buf[m++] = c.kt;
-  buf[m++] = c.rolling ? 1.0 : 0.0;
-  buf[m++] = c.mu_roll;
-  buf[m++] = c.k_roll;
-  buf[m++] = c.pivoting ? 1.0 : 0.0;
-  buf[m++] = c.mu_pivot;
-  buf[m++] = c.k_pivot;
-  buf[m++] = static_cast<double>(c.capillary);
-  buf[m++] = c.surface_tension;
-  buf[m++] = c.contact_angle;
-  buf[m++] = c.volume;
-  buf[m++] = c.scaled_volume ? 1.0 : 0.0;
-  buf[m++] = c.scaled_rmin;
-  buf[m++] = static_cast<double>(c.rupture);
-  buf[m++] = c.rupture_distance;
-  buf[m++] = c.creation_distance;
-}
-
-Coeff Wetgran::unpack(const double *buf)
-{
-  Coeff c;
-  int m = 0;
-  c.normal = static_cast<NormalLaw>(static_cast<int>(buf[m++]));
-  c.youngs_modulus = buf[m++];
-  c.poisson_ratio = buf[m++];
-  c.kn = buf[m++];
-  c.damped = buf[m++] != 0.0;
-  c.damping = buf[m++];
-  c.friction = buf[m++] != 0.0;
-  c.mu = buf[m++];
-  c.kt_mode = static_cast<TangentialStiffness>(static_cast<int>(buf[m++]));
-  c.kt = buf[m++];
-  c.rolling = buf[m++] != 0.0;
-  c.mu_roll = buf[m++];
-  c.k_roll = buf[m++];
-  c.pivoting = buf[m++] != 0.0;
-  c.mu_pivot = buf[m++];
-  c.k_pivot = buf[m++];
-  c.capillary = static_cast<CapillaryLaw>(static_cast<int>(buf[m++]));
-  c.surface_tension = buf[m++];
-  c.contact_angle = buf[m++];
-  c.volume = buf[m++];
-  c.scaled_volume = buf[m++] != 0.0;
-  c.scaled_rmin = buf[m++];
-  c.rupture = static_cast<RuptureRule>(static_cast<int>(buf[m++]));
-  c.rupture_distance = buf[m++];
-  c.creation_distance = buf[m++];
-  return c;
 }

@@ -64,10 +64,49 @@ namespace Wetgran {
     bool rpr() const { return rolling || pivoting; }
   };
 
-  // number of doubles Coeff::pack() writes (restart files)
-  static constexpr int COEFF_PACKED_SIZE = 25;
+  // One field of Coeff. The table coeff_fields() is the one list of them: it drives pack() and
+  // unpack() (restart files) and their size, the per type pair arrays fix adapt changes
+  // (pair wetgran's extract()), and the checks of pair_coeff, read_restart and init.
+  enum class FieldType { REAL, FLAG, CHOICE };
+  struct CoeffField {
+    const char *group;    // the group of the grammar ("normal hertz", "capillary", ...)
+    const char *key;      // the keyword in the group ("" for the group's own value)
+    FieldType type;
+    const char *adapt;    // the name fix adapt knows it by, or nullptr: not adaptable
+    double (*get)(const Coeff &);
+    void (*set)(Coeff &, double);
+    bool (*applies)(const Coeff &);    // its range holds only when its mechanism is on
+    // REAL: the values allowed, lo < v (lo <= v when lo_closed), v < hi (v <= hi when
+    // hi_closed), in the units of the input (`shown` times the stored value: degrees for the
+    // contact angle); CHOICE: the integers lo..hi; FLAG: 0 or 1
+    double lo, hi;
+    bool lo_closed, hi_closed;
+    double shown;
+  };
+  const std::vector<CoeffField> &coeff_fields();
+
+  // the field of group `group` and keyword `key`; nullptr if none
+  const CoeffField *find_field(const std::string &group, const std::string &key);
+
+  // the name of a field in messages, as the grammar writes it for the settings of c
+  // ("capillary maugis gamma", "friction ktratio")
+  std::string field_name(const CoeffField &f, const Coeff &c);
+
+  // "" when `value` (in input units) is allowed for field f, else the message
+  // "'<name>' must be <range>, got <value>"
+  std::string field_error(const CoeffField &f, const Coeff &c, double value);
+
+  // "" when every field of c that applies is in its range and the fields agree with each
+  // other (a normal law set, 'friction kt' only with 'normal linear', D_c <= a given D_r, no
+  // damping value with 'damping none'), else the first failure
+  std::string coeff_error(const Coeff &c);
+
+  // restart files: the number of doubles pack() writes, one per field of coeff_fields()
+  int packed_size();
   void pack(const Coeff &c, double *buf);
-  Coeff unpack(const double *buf);
+  // "" and c from buf, or the message naming the first value that is no valid field value
+  // (a flag or a choice out of range, then coeff_error())
+  std::string unpack(const double *buf, Coeff &c);
 
   // Parse groups from words[first..] into c. Groups already named in `seen` are errors
   // (duplicates); each parsed group name is added to it. `where` names the source in messages.

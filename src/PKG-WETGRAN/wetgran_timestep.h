@@ -28,8 +28,8 @@ namespace Wetgran {
   //   normal:   K_N (1/m_ij), damped with zeta (MODEL 2.1, 2.2);
   //   sliding with rolling (friction on): K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j) (MODEL 2.4);
   //   relative rotation (rolling or pivoting springs): max(K_R, K_P) (1/I_i + 1/I_j) (MODEL 2.5)
-  double pair_critical_step(const PairParams &p, NormalLaw law, bool friction, double mi,
-                            double mj, double ri, double rj, double overlap);
+  double pair_critical_step(const PairParams &p, NormalLaw law, bool friction, double mi, double mj,
+                            double ri, double rj, double overlap);
 
 }    // namespace Wetgran
 }    // namespace LAMMPS_NS

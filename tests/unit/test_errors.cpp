@@ -1,7 +1,18 @@
-// Bad input: each class of malformed line ends in a LAMMPS error naming what failed.
+// Bad input: each class of malformed line, and a corrupt restart file, ends in a LAMMPS error
+// naming what failed; the coefficients survive a restart file unchanged.
 #include "wetgran_fixture.h"
 
+#include "force.h"
+#include "pair_wetgran.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <tuple>
+#include <vector>
 
 using namespace wetgran_test;
 
@@ -205,4 +216,119 @@ TEST(Errors, BadTimeStepCheck)
   });
   EXPECT_NE(msg.find("'dtcheck' expects an overlap/d or 'no', got 'often'"), std::string::npos)
       << msg;
+}
+
+namespace {
+
+// every coefficient away from its default; surface tension then changed by fix adapt
+const std::string ALL_SET = "normal hertz E 70e9 nu 0.3 damping 0.3 friction 0.4 ktratio 0.8 "
+                            "rolling 2.5e-6 k 1e-7 pivoting 3e-6 k 2e-7 capillary soulie gamma "
+                            "0.0727 theta 20 volume 1.6e-15 scaled 5e-5 rupture 2e-6 creation 1e-7";
+constexpr double ADAPTED_GAMMA = 0.05;
+
+std::string file_bytes(const std::string &path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_bytes(const std::string &path, const std::string &bytes)
+{
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// the restart file of two grains with ALL_SET and the adapted surface tension
+std::string write_all_set(const std::string &name)
+{
+  const std::string file = ::testing::TempDir() + name;
+  Sim s;
+  two_grains(s, D, D, -1e-6, ALL_SET);
+  s.cmd("fix nve all nve/sphere");
+  s.cmd("variable gamma equal " + num(ADAPTED_GAMMA));
+  s.cmd("fix a all adapt 1 pair wetgran gamma * * v_gamma reset no");
+  s.cmd("run 1");
+  s.cmd("unfix a");
+  s.cmd("write_restart " + file);
+  return file;
+}
+
+// the record of pair wetgran in a restart file: from the style name to the next fix record
+std::string pair_record(const std::string &bytes)
+{
+  const size_t from = bytes.find(std::string("wetgran", 8));
+  const size_t to = bytes.find("WETGRAN_HISTORY", from);
+  EXPECT_NE(from, std::string::npos);
+  EXPECT_NE(to, std::string::npos);
+  return bytes.substr(from, to - from);
+}
+
+// the bytes of a value as written to a binary file
+template <typename T> std::string bytes_of(T value)
+{
+  return std::string(reinterpret_cast<const char *>(&value), sizeof(T));
+}
+
+}    // namespace
+
+TEST(Restart, CoefficientsRoundTrip)
+{
+  const std::string first = write_all_set("wetgran_coeff_first.bin");
+  const std::string second = ::testing::TempDir() + "wetgran_coeff_second.bin";
+  Sim s;
+  s.cmd("read_restart " + first);
+  s.cmd("write_restart " + second);
+  EXPECT_EQ(pair_record(file_bytes(first)), pair_record(file_bytes(second)))
+      << "the pair's record written again is the same";
+
+  // and the constants of the type pair are those of the input
+  s.cmd("fix nve all nve/sphere");
+  s.cmd("run 0");
+  auto *pair = dynamic_cast<LAMMPS_NS::PairWetgran *>(s.lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+  const auto &p = pair->pair_params(1, 1);
+  EXPECT_EQ(p.hertz, 70e9 / (1 - 0.09) / 3);
+  EXPECT_EQ(p.damping, 0.3);
+  EXPECT_EQ(p.mu, 0.4);
+  EXPECT_EQ(p.kt_ratio, 0.8);
+  EXPECT_EQ(p.mu_roll, 2.5e-6);
+  EXPECT_EQ(p.k_roll, 1e-7);
+  EXPECT_EQ(p.mu_pivot, 3e-6);
+  EXPECT_EQ(p.k_pivot, 2e-7);
+  EXPECT_TRUE(p.bridge.wet);
+  EXPECT_EQ(p.bridge.gamma, ADAPTED_GAMMA);
+  EXPECT_DOUBLE_EQ(p.bridge.theta, 20 * PI / 180);
+  EXPECT_EQ(p.bridge.volume, 1.6e-15);
+  EXPECT_TRUE(p.bridge.scaled);
+  EXPECT_EQ(p.bridge.rmin_sq, 5e-5 * 5e-5);
+  EXPECT_EQ(p.bridge.rupture_value, 2e-6);
+  EXPECT_EQ(p.bridge.creation, 1e-7);
+  std::remove(first.c_str());
+  std::remove(second.c_str());
+}
+
+TEST(Restart, TamperedCoefficientsAreRefused)
+{
+  const std::string file = write_all_set("wetgran_coeff_tampered.bin");
+  const std::string good = file_bytes(file);
+  // (what is replaced, by what, the message)
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {bytes_of(70e9), bytes_of(-1.0),
+       "restart file: types 1 1: 'normal hertz E' must be > 0, got -1"},
+      {bytes_of(0.4), bytes_of(std::nan("")),
+       "restart file: types 1 1: 'friction mu' must be >= 0, got nan"},
+      {bytes_of(2e-6) + bytes_of(1e-7), bytes_of(2e-6) + bytes_of(3e-6),
+       "'capillary soulie creation' distance 3e-06 exceeds the rupture distance 2e-06"},
+      {bytes_of(0x57470002), bytes_of(0x57470001),
+       "the restart file holds no pair wetgran record of this version"}};
+  for (const auto &c : cases) {
+    std::string bytes = good;
+    // the first after the style name: types 1 1
+    const size_t at = bytes.find(std::get<0>(c), bytes.find(std::string("wetgran", 8)));
+    ASSERT_NE(at, std::string::npos) << std::get<2>(c);
+    bytes.replace(at, std::get<0>(c).size(), std::get<1>(c));
+    write_bytes(file, bytes);
+    const auto msg = error_message([&](Sim &s) { s.cmd("read_restart " + file); });
+    EXPECT_NE(msg.find(std::get<2>(c)), std::string::npos) << std::get<2>(c) << ": " << msg;
+  }
+  std::remove(file.c_str());
 }
