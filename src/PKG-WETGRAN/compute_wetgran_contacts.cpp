@@ -35,25 +35,6 @@ static constexpr double LIST_MARGIN = 1e-6;     // relative margin of an own lis
 static constexpr int PAIR_LIST = 0;             // neighbor list ids: the pair's list (copy)
 static constexpr int GAP_LIST = 1;              // the list of z(h)
 
-namespace {
-
-// classes of interacting pairs in the force histogram (columns 2-5)
-enum ForceClass {
-  COMPRESSIVE_CONTACT,
-  TENSILE_CONTACT,
-  ZERO_FORCE_CONTACT,
-  DISTANT_PAIR,
-  NCLASSES
-};
-
-struct ForceSample {
-  double fn;    // F_N
-  double f0;    // F_0 = pi d_ij Gamma cos(theta) of the pair
-  int cls;
-};
-
-}    // namespace
-
 /* ----------------------------------------------------------------------
    compute ID group wetgran/contacts [tolerance F] [zh N h1 ... hN | pnc Nmax |
                                      forces nbins lo hi f0|mean|none]
@@ -253,32 +234,11 @@ void ComputeWetgranContacts::ensure_peratom()
 
 void ComputeWetgranContacts::evaluate()
 {
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  const double *radius = atom->radius;
-
-  // grains of the group: number, volume, mean diameter, largest radius
-
-  double grain[3] = {0.0, 0.0, 0.0}, rmax = 0.0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double r = radius[i];
-    grain[0] += 1.0;
-    grain[1] += 4.0 / 3.0 * PI * r * r * r;
-    grain[2] += 2.0 * r;
-    rmax = std::max(rmax, r);
-  }
-  double grains[3];
-  MPI_Allreduce(grain, grains, 3, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(MPI_IN_PLACE, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  const double ngrains = grains[0];
-  mean_diameter = ngrains > 0.0 ? grains[2] / ngrains : 0.0;
-
+  const GroupGrains g = group_grains();
   const int nzh = table == Table::ZH ? static_cast<int>(zh_values.size()) : 0;
   if (nzh > 0) {
     const double hmax = *std::max_element(zh_values.begin(), zh_values.end());
-    if (2.0 * rmax + hmax * mean_diameter > list_reach * (1.0 + REACH_SLACK))
+    if (2.0 * g.rmax + hmax * mean_diameter > list_reach * (1.0 + REACH_SLACK))
       error->all(FLERR,
                  "Compute {} {}: z(h) at h/d = {} reaches beyond the neighbor list set up at the "
                  "start of the run (grains grew?); start a new run",
@@ -292,31 +252,64 @@ void ComputeWetgranContacts::evaluate()
   if (nzh > 0) neighbor->build_one(gap_list);
   ensure_peratom();
 
-  // pair sums this rank takes (each pair once over all ranks)
-
-  enum {
-    S_CONTACTS,
-    S_PLUS,
-    S_MINUS,
-    S_ZERO,
-    S_BRIDGES,
-    S_DISTANT,
-    S_LIQUID,
-    S_RUPTURE,
-    S_FN,
-    S_INTERACTING,
-    NSUMS
-  };
-  std::vector<double> sums(NSUMS + nzh, 0.0);
   std::vector<ForceSample> samples;
-  bigint missing = 0;    // pairs whose history pair_forces() did not find
+  std::vector<double> total = pair_sums(samples);
+  if (nzh > 0) {
+    const std::vector<double> gaps = gap_counts();
+    total.insert(total.end(), gaps.begin(), gaps.end());
+  }
+  MPI_Allreduce(MPI_IN_PLACE, total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM,
+                world);
 
-  if (nzh > 0)
-    walk_pairs(lmp, gap_list, groupbit, [&](const PairSample &s) {
-      if (!s.once) return;
-      for (int k = 0; k < nzh; k++)
-        if (s.gap <= zh_values[k] * mean_diameter) sums[NSUMS + k] += 1.0;
-    });
+  global_vector(total, g);
+  const double per_grain = g.count > 0.0 ? 2.0 / g.count : 0.0;    // each pair for both grains
+  if (table == Table::ZH)
+    zh_table(total, per_grain);
+  else if (table == Table::PNC)
+    pnc_table(g.count);
+  else if (table == Table::FORCES)
+    force_table(samples, total[S_INTERACTING]);
+}
+
+/* ----------------------------------------------------------------------
+   the grains of the group: number, volume, mean diameter (kept for z(h)),
+   largest radius
+------------------------------------------------------------------------- */
+
+ComputeWetgranContacts::GroupGrains ComputeWetgranContacts::group_grains()
+{
+  const int *mask = atom->mask;
+  const double *radius = atom->radius;
+  double local[3] = {0.0, 0.0, 0.0}, sums[3];
+  GroupGrains g;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    local[0] += 1.0;
+    local[1] += 4.0 / 3.0 * PI * r * r * r;
+    local[2] += 2.0 * r;
+    g.rmax = std::max(g.rmax, r);
+  }
+  MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, &g.rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  g.count = sums[0];
+  g.volume = sums[1];
+  mean_diameter = g.count > 0.0 ? sums[2] / g.count : 0.0;
+  return g;
+}
+
+/* ----------------------------------------------------------------------
+   the walk over the interacting pairs: the sums of this rank (each pair
+   once over all ranks, indexed by Sum), the per-grain counts (summed into
+   the owners of ghosts here), and the samples of the force table
+------------------------------------------------------------------------- */
+
+std::vector<double> ComputeWetgranContacts::pair_sums(std::vector<ForceSample> &samples)
+{
+  const int *type = atom->type;
+  const double *radius = atom->radius;
+  std::vector<double> sums(NSUMS, 0.0);
+  bigint missing = 0;    // pairs whose history pair_forces() did not find
 
   walk_pairs(lmp, list, groupbit, [&](const PairSample &s) {
     const int i = s.i, j = s.j;
@@ -364,13 +357,34 @@ void ComputeWetgranContacts::evaluate()
   // the counts of ghost grains belong to their owners
 
   if (force->newton_pair) comm->reverse_comm(this);
+  return sums;
+}
 
-  std::vector<double> total(sums.size());
-  MPI_Allreduce(sums.data(), total.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM,
-                world);
+/* ----------------------------------------------------------------------
+   z(h) counts of this rank: pairs with a gap within each h of the table
+   (each pair once over all ranks)
+------------------------------------------------------------------------- */
 
+std::vector<double> ComputeWetgranContacts::gap_counts()
+{
+  const int nzh = static_cast<int>(zh_values.size());
+  std::vector<double> counted(nzh, 0.0);
+  walk_pairs(lmp, gap_list, groupbit, [&](const PairSample &s) {
+    if (!s.once) return;
+    for (int k = 0; k < nzh; k++)
+      if (s.gap <= zh_values[k] * mean_diameter) counted[k] += 1.0;
+  });
+  return counted;
+}
+
+/* ----------------------------------------------------------------------
+   the global vector from the sums over all ranks
+------------------------------------------------------------------------- */
+
+void ComputeWetgranContacts::global_vector(const std::vector<double> &total, const GroupGrains &g)
+{
   const double volume = domain->xprd * domain->yprd * domain->zprd;
-  const double per_grain = ngrains > 0.0 ? 2.0 / ngrains : 0.0;    // each pair for both grains
+  const double per_grain = g.count > 0.0 ? 2.0 / g.count : 0.0;    // each pair for both grains
   values[Z] = per_grain * (total[S_CONTACTS] + total[S_DISTANT]);
   values[Z_C] = per_grain * total[S_CONTACTS];
   values[Z_D] = per_grain * total[S_DISTANT];
@@ -381,59 +395,82 @@ void ComputeWetgranContacts::evaluate()
   values[N_BRIDGES] = total[S_BRIDGES];
   values[N_DISTANT] = total[S_DISTANT];
   values[LIQUID] = total[S_LIQUID];
-  const double pores = volume - grains[1];
+  const double pores = volume - g.volume;
   values[SATURATION] = pores > 0.0 ? total[S_LIQUID] / pores : 0.0;
   values[Z_RUPTURE] = per_grain * total[S_RUPTURE];
   const double near = values[Z_RUPTURE] - values[Z_C];
   values[BRIDGED_FRACTION] = near > 0.0 ? values[Z_D] / near : 0.0;
   values[MEAN_FN] = total[S_INTERACTING] > 0.0 ? total[S_FN] / total[S_INTERACTING] : 0.0;
-  values[N_GRAINS] = ngrains;
-  values[SOLID_FRACTION] = volume > 0.0 ? grains[1] / volume : 0.0;
+  values[N_GRAINS] = g.count;
+  values[SOLID_FRACTION] = volume > 0.0 ? g.volume / volume : 0.0;
+}
 
-  if (table == Table::ZH) {
-    for (int k = 0; k < nzh; k++) {
-      table_array[k][0] = zh_values[k];
-      table_array[k][1] = per_grain * total[NSUMS + k];
+/* ----------------------------------------------------------------------
+   the z(h) table: h/d, pairs within h per grain (the counts follow the
+   sums of the walk in `total`)
+------------------------------------------------------------------------- */
+
+void ComputeWetgranContacts::zh_table(const std::vector<double> &total, double per_grain)
+{
+  for (size_t k = 0; k < zh_values.size(); k++) {
+    table_array[k][0] = zh_values[k];
+    table_array[k][1] = per_grain * total[NSUMS + k];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the P(N_c) table: number of contacts, grains with that many, fraction
+------------------------------------------------------------------------- */
+
+void ComputeWetgranContacts::pnc_table(double ngrains)
+{
+  const int *mask = atom->mask;
+  std::vector<double> hist(pnc_max + 1, 0.0), all(pnc_max + 1);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      hist[std::min(pnc_max, static_cast<int>(std::lround(counts[i][0])))] += 1.0;
+  MPI_Allreduce(hist.data(), all.data(), pnc_max + 1, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k <= pnc_max; k++) {
+    table_array[k][0] = k;
+    table_array[k][1] = all[k];
+    table_array[k][2] = ngrains > 0.0 ? all[k] / ngrains : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the force table: the distribution of F_N / F_ref per class of pair,
+   normalised by the interacting pairs (`interacting`, all ranks)
+------------------------------------------------------------------------- */
+
+void ComputeWetgranContacts::force_table(const std::vector<ForceSample> &samples,
+                                         double interacting)
+{
+  int dry = 0;
+  if (scale == Scale::F0)
+    for (const auto &f : samples)
+      if (f.f0 <= 0.0) dry = 1;
+  MPI_Allreduce(MPI_IN_PLACE, &dry, 1, MPI_INT, MPI_MAX, world);
+  if (dry)
+    error->all(FLERR,
+               "Compute {} {}: 'forces ... f0' needs F_0 = pi d Gamma cos(theta) > 0 for every "
+               "interacting pair; a dry type pair has none (use mean or none)",
+               STYLE, id);
+  const double mean = values[MEAN_FN];
+  const double width = (force_hi - force_lo) / nbins;
+  std::vector<double> hist(NCLASSES * nbins, 0.0), all(NCLASSES * nbins);
+  const bool skip = scale == Scale::MEAN && mean <= 0.0;    // no positive mean force
+  if (!skip) {
+    for (const auto &f : samples) {
+      const double ref = scale == Scale::F0 ? f.f0 : (scale == Scale::MEAN ? mean : 1.0);
+      const double b = std::floor((f.fn / ref - force_lo) / width);
+      if (b >= 0.0 && b < nbins) hist[f.cls * nbins + static_cast<int>(b)] += 1.0;
     }
-  } else if (table == Table::PNC) {
-    std::vector<double> hist(pnc_max + 1, 0.0), all(pnc_max + 1);
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit)
-        hist[std::min(pnc_max, static_cast<int>(std::lround(counts[i][0])))] += 1.0;
-    MPI_Allreduce(hist.data(), all.data(), pnc_max + 1, MPI_DOUBLE, MPI_SUM, world);
-    for (int k = 0; k <= pnc_max; k++) {
-      table_array[k][0] = k;
-      table_array[k][1] = all[k];
-      table_array[k][2] = ngrains > 0.0 ? all[k] / ngrains : 0.0;
-    }
-  } else if (table == Table::FORCES) {
-    int dry = 0;
-    if (scale == Scale::F0)
-      for (const auto &f : samples)
-        if (f.f0 <= 0.0) dry = 1;
-    MPI_Allreduce(MPI_IN_PLACE, &dry, 1, MPI_INT, MPI_MAX, world);
-    if (dry)
-      error->all(FLERR,
-                 "Compute {} {}: 'forces ... f0' needs F_0 = pi d Gamma cos(theta) > 0 for every "
-                 "interacting pair; a dry type pair has none (use mean or none)",
-                 STYLE, id);
-    const double mean = values[MEAN_FN];
-    const double width = (force_hi - force_lo) / nbins;
-    std::vector<double> hist(NCLASSES * nbins, 0.0), all(NCLASSES * nbins);
-    const bool skip = scale == Scale::MEAN && mean <= 0.0;    // no positive mean force
-    if (!skip) {
-      for (const auto &f : samples) {
-        const double ref = scale == Scale::F0 ? f.f0 : (scale == Scale::MEAN ? mean : 1.0);
-        const double b = std::floor((f.fn / ref - force_lo) / width);
-        if (b >= 0.0 && b < nbins) hist[f.cls * nbins + static_cast<int>(b)] += 1.0;
-      }
-    }
-    MPI_Allreduce(hist.data(), all.data(), NCLASSES * nbins, MPI_DOUBLE, MPI_SUM, world);
-    const double norm = total[S_INTERACTING] > 0.0 ? 1.0 / (total[S_INTERACTING] * width) : 0.0;
-    for (int b = 0; b < nbins; b++) {
-      table_array[b][0] = force_lo + (b + 0.5) * width;
-      for (int c = 0; c < NCLASSES; c++) table_array[b][1 + c] = norm * all[c * nbins + b];
-    }
+  }
+  MPI_Allreduce(hist.data(), all.data(), NCLASSES * nbins, MPI_DOUBLE, MPI_SUM, world);
+  const double norm = interacting > 0.0 ? 1.0 / (interacting * width) : 0.0;
+  for (int b = 0; b < nbins; b++) {
+    table_array[b][0] = force_lo + (b + 0.5) * width;
+    for (int c = 0; c < NCLASSES; c++) table_array[b][1 + c] = norm * all[c * nbins + b];
   }
 }
 

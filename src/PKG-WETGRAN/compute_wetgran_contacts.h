@@ -58,8 +58,48 @@ class ComputeWetgranContacts : public Compute {
   enum class Table { NONE, ZH, PNC, FORCES };
   enum class Scale { F0, MEAN, NONE };
 
+  // the pair sums of the walk, in this order, then the z(h) counts
+  enum Sum {
+    S_CONTACTS,
+    S_PLUS,
+    S_MINUS,
+    S_ZERO,
+    S_BRIDGES,
+    S_DISTANT,
+    S_LIQUID,
+    S_RUPTURE,
+    S_FN,
+    S_INTERACTING,
+    NSUMS
+  };
+  // classes of interacting pairs in the force histogram (columns 2-5)
+  enum ForceClass {
+    COMPRESSIVE_CONTACT,
+    TENSILE_CONTACT,
+    ZERO_FORCE_CONTACT,
+    DISTANT_PAIR,
+    NCLASSES
+  };
+  struct ForceSample {
+    double fn;    // F_N
+    double f0;    // F_0 = pi d_ij Gamma cos(theta) of the pair
+    int cls;      // ForceClass
+  };
+  struct GroupGrains {
+    double count = 0.0;     // grains in the group
+    double volume = 0.0;    // their volume
+    double rmax = 0.0;      // the largest radius
+  };
+
   void evaluate();
   void ensure_peratom();
+  GroupGrains group_grains();
+  std::vector<double> pair_sums(std::vector<ForceSample> &);
+  std::vector<double> gap_counts();
+  void global_vector(const std::vector<double> &, const GroupGrains &);
+  void zh_table(const std::vector<double> &, double);
+  void pnc_table(double);
+  void force_table(const std::vector<ForceSample> &, double);
 
   class PairWetgran *pair;
   class NeighList *list;        // copy of the pair's list: interactions
