@@ -16,6 +16,7 @@ namespace {
 
 // velocity Verlet with damping ratio zeta: stable for w dt < 2 (sqrt(1 + zeta^2) - zeta);
 // with friction the sliding mode with rolling, w^2 = K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j)
+// (test_stability.cpp shows each mode to be the real stability limit of a contact)
 double critical_step(double d1, double d2, double overlap, double zeta)
 {
   const double etilde = E / (1 - NU * NU);
