@@ -83,9 +83,35 @@ TEST(Scales, PolydisperseMeansAndCriticalStep)
   EXPECT_NEAR(v[5], dmean, 1e-12 * dmean);
   EXPECT_NEAR(v[6], d2, 1e-12 * d2);
   EXPECT_NEAR(v[7], mmean, 1e-12 * mmean);
-  EXPECT_NEAR(v[4], std::sqrt(v[3] / mmean), 1e-12 * v[4]);
   const double dtc = 2 * std::sqrt(grain_mass(D) / 2 / kn);
   EXPECT_NEAR(v[8], dtc, 1e-12 * dtc);
+}
+
+TEST(Scales, PolydisperseSeparationEnergyMatchesTheIntegral)
+{
+  // grains of diameters D and 2D with a meniscus volume scaled by the pair surface: the scales
+  // are those of a pair of grains of the mean diameter <d> = 1.5 D, whose meniscus volume is
+  // V_m = V_0 (R^2 + R^2) / (2 R_min^2) = 2.25 V_0 (R = 0.75 D, R_min = D/2), D_r = V_m^(1/3)
+  // (Willett), and W = -int_0^D_r F_cap dh with the Maugis force of diameter <d>, integrated
+  // here with the midpoint rule
+  Sim s;
+  two_grains(s, D, 2 * D, 1e-3 * D,
+             "normal hertz E 70e9 nu 0.3 capillary maugis gamma " + num(GAMMA) +
+                 " theta 0 volume " + num(VM) + " scaled");
+  const auto v = scales(s);
+  const double d = 1.5 * D, volume = 2.25 * VM, dr = std::cbrt(volume);
+  const double f0 = PI * d * GAMMA;
+  const int n = 200000;
+  double w = 0;
+  for (int k = 0; k < n; k++) {
+    const double h = (k + 0.5) * dr / n;
+    w += f0 * (1 - 1 / std::sqrt(1 + 4 * volume / (PI * d * h * h))) * dr / n;
+  }
+  const double mmean = 0.5 * (grain_mass(D) + grain_mass(2 * D));
+  EXPECT_NEAR(v[0], f0, 1e-12 * f0);
+  EXPECT_NEAR(v[2], dr, 1e-12 * dr);
+  EXPECT_NEAR(v[3], w, 1e-8 * w);
+  EXPECT_NEAR(v[4], std::sqrt(w / mmean), 1e-8 * v[4]);
 }
 
 TEST(Scales, DryGrainsHaveNoCapillaryScales)
