@@ -584,8 +584,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
   const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
   const double kn =
-      add_normal<NORMAL>(m, p, reduced_mass(g.rmass[i], g.rmass[j]), previous_overlap, hist,
-                         advance, out);
+      add_normal<NORMAL>(m, p, g.rmass[i], g.rmass[j], previous_overlap, hist, advance, out);
   if constexpr (WET)
     if (bridge.present) add_capillary<CAPILLARY>(m, p.bridge, bridge.volume, out);
   if constexpr (FRICTION) add_tangential<NORMAL>(m, p, kn, previous_overlap, hist, advance, out);
@@ -599,8 +598,8 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL>
-WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairParams &p,
-                                              double meff, double previous_overlap, double *hist,
+WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairParams &p, double mi,
+                                              double mj, double previous_overlap, double *hist,
                                               bool advance, PairForces &out) const
 {
   double overlap = 0.0, kn = 0.0;
@@ -618,7 +617,7 @@ WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairPar
         hist[layout.gap_rate] = gap_rate;
       else if (reuse_rates && previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
-      out.fn += normal_damping(p.damping, meff, kn, gap_rate);
+      out.fn += normal_damping(p.damping, reduced_mass(mi, mj), kn, gap_rate);
     }
   }
   if (advance && layout.overlap_prev != HistoryLayout::ABSENT) hist[layout.overlap_prev] = overlap;

@@ -159,7 +159,8 @@ class PairWetgran : public Pair {
   // the mechanisms interact() adds to `out` (MODEL 2.1-2.5)
   template <Wetgran::NormalLaw NORMAL>
   WETGRAN_INLINE double add_normal(const Wetgran::PairMotion &, const Wetgran::PairParams &,
-                                   double, double, double *, bool, Wetgran::PairForces &) const;
+                                   double, double, double, double *, bool,
+                                   Wetgran::PairForces &) const;
   template <Wetgran::CapillaryLaw CAPILLARY>
   WETGRAN_INLINE void add_capillary(const Wetgran::PairMotion &, const Wetgran::Bridge &, double,
                                     Wetgran::PairForces &) const;
