@@ -66,9 +66,9 @@ class FixWetgranHistory : public FixNeighHistory {
   using Fingerprint = std::array<double, 4>;
   Fingerprint fingerprint() const;
 
-  bool partners_current;        // per-atom partner data holds the latest history
+  bool partners_current;         // per-atom partner data holds the latest history
   bool neighbor_values_stale;    // relayout() since the last neighbor build
-  bool rates_recorded;      // `last` is the fingerprint of the last step that advanced it
+  bool rates_recorded;           // `last` is the fingerprint of the last step that advanced it
   bool have_fingerprint;
   Fingerprint last;
 };

@@ -560,6 +560,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   m.gap = m.r - (m.ri + m.rj);
   m.contact = in_contact(m.gap);
 
+  // the bridge life cycle (MODEL 2.3): forms at contact, ruptures once h > D_r
   BridgeState bridge;
   if constexpr (WET) {
     bridge = bridge_life_cycle<CAPILLARY>(p.bridge, hist[layout.bridge] != 0.0, m.ri, m.rj, m.gap);
@@ -581,6 +582,7 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   if (cell_strain_rate)
     for (int k = 0; k < 3; k++) m.vrel[k] += cell_strain_rate[k] * del[k];
 
+  // the mechanisms (MODEL 2.1-2.5); the overlap of the last step before add_normal stores it
   const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
   const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
   const double kn =
