@@ -17,7 +17,9 @@
 #include "neighbor.h"
 #include "update.h"
 #include "utils.h"
+#include "wetgran_input.h"
 #include "wetgran_mechanisms.h"
+#include "wetgran_timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +40,12 @@ static constexpr double NO_RADIUS = std::numeric_limits<double>::max();    // no
 static constexpr double CHECK_OVERLAP = 0.01;
 static constexpr double DT_WARN_FRACTION = 1.0;
 static constexpr double DT_ERROR_FRACTION = 3.0;
-// moment of inertia of a solid sphere, I = INERTIA_FACTOR m R^2 (MODEL 1)
-static constexpr double INERTIA_FACTOR = 0.4;
+
+// first word of the pair's restart record: "WG" and the record version 2 (records of the
+// versions before began with the cutoff, a double)
+static constexpr int RESTART_VERSION = 0x57470002;
+// the longest history layout signature a restart record can hold (all slots: about 120)
+static constexpr int MAX_SIGNATURE = 4096;
 
 static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX_ID) + "_DUMMY";
 
@@ -48,7 +54,7 @@ static const std::string HISTORY_DUMMY_ID = std::string(PairWetgran::HISTORY_FIX
 PairWetgran::PairWetgran(LAMMPS *lmp) :
     Pair(lmp), compute_kernel(nullptr), single_kernel(nullptr), cutoff_user(0.0),
     check_overlap(CHECK_OVERLAP), critical_dt_reported(0.0), time_step_checked(false),
-    surface_tension(nullptr), damping_ratio(nullptr), friction_coeff(nullptr), cut(nullptr),
+    cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
     rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
     smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
@@ -82,9 +88,7 @@ PairWetgran::~PairWetgran()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(cut);
-    memory->destroy(surface_tension);
-    memory->destroy(damping_ratio);
-    memory->destroy(friction_coeff);
+    for (auto &a : adapted) memory->destroy(a.values);
   }
 }
 
@@ -97,13 +101,18 @@ void PairWetgran::allocate()
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(cut, n, n, "pair:cut");
-  memory->create(surface_tension, n, n, "pair:surface_tension");
-  memory->create(damping_ratio, n, n, "pair:damping_ratio");
-  memory->create(friction_coeff, n, n, "pair:friction_coeff");
+  for (auto &a : adapted) memory->destroy(a.values);
+  adapted.clear();
+  for (const auto &f : coeff_fields()) {
+    if (!f.adapt) continue;
+    adapted.push_back({&f, nullptr});
+    memory->create(adapted.back().values, n, n, fmt::format("pair:{}", f.adapt).c_str());
+  }
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      cut[i][j] = surface_tension[i][j] = damping_ratio[i][j] = friction_coeff[i][j] = 0.0;
+      cut[i][j] = 0.0;
+      for (auto &a : adapted) a.values[i][j] = 0.0;
     }
   coeffs.assign(n * n, Coeff());
   params.assign(n * n, PairParams());
@@ -125,19 +134,17 @@ void PairWetgran::settings(int narg, char **arg)
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wetgran " + key, error);
     const std::string value = arg[iarg + 1];
     if (key == "cutoff") {
-      if (!utils::is_double(value))
-        error->all(FLERR, "Pair style wetgran: 'cutoff' expects a number, got '{}'", value);
-      cutoff_user = std::stod(value);
+      cutoff_user = parse_number("Pair style wetgran", key, value, error);
       if (cutoff_user <= 0.0)
         error->all(FLERR, "Pair style wetgran: 'cutoff' must be > 0, got {}", cutoff_user);
     } else if (key == "dtcheck") {
       if (value == "no") {
         check_overlap = 0.0;
       } else {
-        if (!utils::is_double(value))
+        if (!is_number(value))
           error->all(FLERR, "Pair style wetgran: 'dtcheck' expects an overlap/d or 'no', got '{}'",
                      value);
-        check_overlap = std::stod(value);
+        check_overlap = parse_number("Pair style wetgran", key, value, error);
         if (check_overlap <= 0.0 || check_overlap >= 1.0)
           error->all(FLERR, "Pair style wetgran: 'dtcheck' overlap/d must be in (0, 1), got {}",
                      check_overlap);
@@ -191,25 +198,14 @@ void PairWetgran::coeff(int narg, char **arg)
   std::vector<std::string> seen;
   parse_groups(words, first, c, seen, fmt::format("pair_coeff {} {}", arg[0], arg[1]), error);
 
-  if (c.normal == NormalLaw::UNSET)
-    error->all(FLERR,
-               "Pair wetgran: pair_coeff {} {} needs a 'normal' group (normal hertz E <E> nu "
-               "<nu> or normal linear kn <K_N>)",
-               arg[0], arg[1]);
-  if (c.normal == NormalLaw::HERTZ && c.kt_mode == TangentialStiffness::CONSTANT)
-    error->all(FLERR,
-               "Pair wetgran: pair_coeff {} {}: 'friction kt' needs 'normal linear'; "
-               "with 'normal hertz' K_T follows K_N, set its ratio with 'friction ktratio'",
-               arg[0], arg[1]);
+  const std::string invalid = coeff_error(c);
+  if (!invalid.empty()) error->all(FLERR, "Pair wetgran: pair_coeff {} {}: {}", arg[0], arg[1], invalid);
 
   int count = 0;
   const int nt = atom->ntypes + 1;
   for (int i = ilo; i <= ihi; i++) {
     for (int j = std::max(jlo, i); j <= jhi; j++) {
-      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
-      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
-      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
-      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+      set_coeff(i, j, c);
       setflag[i][j] = 1;
       count++;
     }
@@ -477,7 +473,10 @@ double PairWetgran::init_one(int i, int j)
                "types, give each type pair (wildcards allowed)",
                i, j);
   const int nt = atom->ntypes + 1;
-  const Coeff &c = coeffs[i * nt + j];
+  // with the values fix adapt may have changed since pair_coeff checked them
+  const Coeff c = adapted_coeff(i, j);
+  const std::string invalid = coeff_error(c);
+  if (!invalid.empty()) error->all(FLERR, "Pair wetgran: types {} {}: {}", i, j, invalid);
   PairParams p;
 
   if (c.normal == NormalLaw::HERTZ) {
@@ -495,23 +494,8 @@ double PairWetgran::init_one(int i, int j)
         : c.kt_mode == TangentialStiffness::RATIO     ? c.kt * c.kn
                                                       : c.kn;
   }
-  // values fix adapt may have changed since pair_coeff checked them
-  if (damping_ratio[i][j] < 0.0 || damping_ratio[i][j] >= 1.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: damping {} must be in [0, 1)", i, j,
-               damping_ratio[i][j]);
-  if (!c.damped && damping_ratio[i][j] != 0.0)
-    error->all(FLERR,
-               "Pair wetgran: types {} {}: damping is 'none' (no damping history), but fix adapt "
-               "set it to {}; give 'damping 0' to start undamped and adapt it",
-               i, j, damping_ratio[i][j]);
-  if (friction_coeff[i][j] < 0.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: friction coefficient {} must be >= 0", i, j,
-               friction_coeff[i][j]);
-  if (surface_tension[i][j] < 0.0)
-    error->all(FLERR, "Pair wetgran: types {} {}: surface tension {} must be >= 0", i, j,
-               surface_tension[i][j]);
-  p.damping = c.damped ? damping_ratio[i][j] : 0.0;
-  p.mu = c.friction ? friction_coeff[i][j] : 0.0;
+  p.damping = c.damped ? c.damping : 0.0;
+  p.mu = c.friction ? c.mu : 0.0;
   if (c.rolling) {
     p.mu_roll = c.mu_roll;
     p.k_roll = c.k_roll;
@@ -523,7 +507,7 @@ double PairWetgran::init_one(int i, int j)
   Bridge &b = p.bridge;
   b.wet = c.capillary != CapillaryLaw::NONE;
   if (b.wet) {
-    b.gamma = surface_tension[i][j];
+    b.gamma = c.surface_tension;
     b.theta = c.contact_angle;
     b.cos_theta = std::cos(c.contact_angle);
     b.volume = c.volume;
@@ -552,10 +536,11 @@ double PairWetgran::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   The interaction law of one pair (MODEL 2): geometry once, then each
-   mechanism. del = x_j - x_i, rsq = |del|^2. History is read from hist and,
-   when advance is true, advanced in place (never during setup, so that a
-   run continues exactly after a restart).
+   The interaction law of one pair (MODEL 2): the geometry and the bridge
+   life cycle, then the mechanisms of an interacting pair. del = x_j - x_i,
+   rsq = |del|^2. History is read from hist and, when advance is true,
+   advanced in place (never during setup, so that a run continues exactly
+   after a restart).
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
@@ -564,144 +549,177 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
                                           bool advance, PairForces &out) const
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
-  const double ri = g.radius[i], rj = g.radius[j];
+  PairMotion m;
+  m.ri = g.radius[i];
+  m.rj = g.radius[j];
   if (rsq == 0.0) coincident_centres(i, j);
-  const double r = std::sqrt(rsq);
-  const double rinv = 1.0 / r;
-  double *n = out.n;
-  for (int k = 0; k < 3; k++) n[k] = del[k] * rinv;
-  const double gap = r - (ri + rj);
-  const bool contact = in_contact(gap);
+  m.rsq = rsq;
+  m.r = std::sqrt(rsq);
+  m.rinv = 1.0 / m.r;
+  for (int k = 0; k < 3; k++) out.n[k] = del[k] * m.rinv;
+  m.gap = m.r - (m.ri + m.rj);
+  m.contact = in_contact(m.gap);
 
-  // bridge life cycle (MODEL 2.3): forms at h <= D_c, ruptures once h > D_r
-
-  bool bridged = false;
-  double volume = 0.0;
+  // the bridge life cycle (MODEL 2.3): forms at contact, ruptures once h > D_r
+  BridgeState bridge;
   if constexpr (WET) {
-    bridged = hist[layout.bridge] != 0.0;
-    if (!p.bridge.wet)
-      bridged = false;
-    else if (!bridged && gap <= p.bridge.creation)
-      bridged = true;
-    // the volume enters the force beyond contact, and every Soulie force
-    if (bridged && (gap > 0.0 || CAPILLARY == CapillaryLaw::SOULIE))
-      volume = meniscus_volume(p.bridge, ri, rj);
-    if (bridged && gap > 0.0 && gap > rupture_distance(p.bridge, ri, rj, volume)) bridged = false;
-    if (advance) hist[layout.bridge] = bridged ? 1.0 : 0.0;
+    bridge = bridge_life_cycle<CAPILLARY>(p.bridge, hist[layout.bridge] != 0.0, m.ri, m.rj, m.gap);
+    if (advance) hist[layout.bridge] = bridge.present ? 1.0 : 0.0;
   }
-  out.bridged = bridged;
-  out.interacting = contact || bridged;
+  out.bridged = bridge.present;
+  out.interacting = m.contact || bridge.present;
   if (!out.interacting) return;
 
-  const double dij = 4.0 * ri * rj / (ri + rj);    // d_ij = 2 d_i d_j / (d_i + d_j)
+  m.dij = pair_diameter(m.ri, m.rj);
+  const double *n = out.n;
   const double *vi = g.v[i], *vj = g.v[j];
-  const double *wi = g.omega[i], *wj = g.omega[j];
-  const double dt = advance ? update->dt : 0.0;
-  const double spin = dt * 0.5 * (dot3(wi, n) + dot3(wj, n));
+  m.wi = g.omega[i];
+  m.wj = g.omega[j];
+  m.dt = advance ? update->dt : 0.0;
+  m.spin = m.dt * 0.5 * (dot3(m.wi, n) + dot3(m.wj, n));
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
-  double vrel[3] = {vj[0] - vi[0], vj[1] - vi[1], vj[2] - vi[2]};
+  for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
   if (cell_strain_rate)
-    for (int k = 0; k < 3; k++) vrel[k] += cell_strain_rate[k] * del[k];
+    for (int k = 0; k < 3; k++) m.vrel[k] += cell_strain_rate[k] * del[k];
 
-  // normal elasticity and damping (MODEL 2.1, 2.2)
-
-  double overlap = 0.0, kn = 0.0;
+  // the mechanisms (MODEL 2.1-2.5); the overlap of the last step before add_normal stores it
   const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
   const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
-  if (contact) {
-    overlap = -gap;
+  const double kn =
+      add_normal<NORMAL>(m, p, g.rmass[i], g.rmass[j], previous_overlap, hist, advance, out);
+  if constexpr (WET)
+    if (bridge.present) add_capillary<CAPILLARY>(m, p.bridge, bridge.volume, out);
+  if constexpr (FRICTION) add_tangential<NORMAL>(m, p, kn, previous_overlap, hist, advance, out);
+  if constexpr (RPR) add_rolling_pivoting(m, p, hist, advance, out);
+}
+
+/* ----------------------------------------------------------------------
+   normal elasticity and damping (MODEL 2.1, 2.2); returns K_N (0 out of
+   contact). Setup reuses the dh/dt of the last step (velocities are then a
+   half step later).
+------------------------------------------------------------------------- */
+
+template <NormalLaw NORMAL>
+WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairParams &p, double mi,
+                                              double mj, double previous_overlap, double *hist,
+                                              bool advance, PairForces &out) const
+{
+  double overlap = 0.0, kn = 0.0;
+  if (m.contact) {
+    overlap = -m.gap;
     out.overlap = overlap;
-    const Elastic e = NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap)
+    const Elastic e = NORMAL == NormalLaw::HERTZ ? hertz_normal(p.hertz, m.dij, overlap)
                                                  : linear_normal(p.kn, overlap);
     out.fne = e.force;
     kn = e.stiffness;
     out.fn = e.force;
     if (layout.gap_rate != HistoryLayout::ABSENT) {
-      // setup reuses the dh/dt of the last step (velocities are then a half step later)
-      double gap_rate = dot3(vrel, n);
+      double gap_rate = dot3(m.vrel, out.n);
       if (advance)
         hist[layout.gap_rate] = gap_rate;
       else if (reuse_rates && previous_overlap > 0.0)
         gap_rate = hist[layout.gap_rate];
-      const double mi = g.rmass[i], mj = g.rmass[j];
-      out.fn += normal_damping(p.damping, mi * mj / (mi + mj), kn, gap_rate);
+      out.fn += normal_damping(p.damping, reduced_mass(mi, mj), kn, gap_rate);
     }
   }
-  if (advance && track_overlap) hist[layout.overlap_prev] = overlap;
-  if (advance && !contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
+  if (advance && layout.overlap_prev != HistoryLayout::ABSENT) hist[layout.overlap_prev] = overlap;
+  if (advance && !m.contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
+  return kn;
+}
 
-  // capillary bridge (MODEL 2.3)
+/* ----------------------------------------------------------------------
+   capillary bridge force (MODEL 2.3) of a bridge present
+------------------------------------------------------------------------- */
 
-  if constexpr (WET) {
-    if (bridged) {
-      out.fcap = capillary_force(CAPILLARY, p.bridge, ri, rj, dij, volume, gap);
-      out.fn += out.fcap;
-    }
-  }
+template <CapillaryLaw CAPILLARY>
+WETGRAN_INLINE void PairWetgran::add_capillary(const PairMotion &m, const Bridge &b,
+                                               double volume, PairForces &out) const
+{
+  out.fcap = capillary_force(CAPILLARY, b, m.ri, m.rj, m.dij, volume, m.gap);
+  out.fn += out.fcap;
+}
 
-  // tangential spring with Coulomb limit on the elastic normal force (MODEL 2.4)
+/* ----------------------------------------------------------------------
+   tangential spring with Coulomb limit on the elastic normal force
+   (MODEL 2.4); the stored force is cleared out of contact
+------------------------------------------------------------------------- */
 
-  if constexpr (FRICTION) {
-    double *ft = out.ft;
-    double *stored = hist + layout.tangential;
-    if (contact) {
-      for (int k = 0; k < 3; k++) ft[k] = stored[k];
-      follow_pair_rotation(ft, n, spin);
-      double kt = p.kt;
-      if constexpr (NORMAL == NormalLaw::HERTZ) {
-        kt = p.kt_ratio * kn;
-        // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
-        if (advance && overlap < previous_overlap) {
-          const double scale = std::sqrt(overlap / previous_overlap);
-          for (int k = 0; k < 3; k++) ft[k] *= scale;
-        }
-      }
-      // velocity of i's contact point relative to j's (MODEL 2.4):
-      // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
-      // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
-      const double plane = (rsq + ri * ri - rj * rj) * 0.5 * rinv;    // signed, from i
-      const double li = std::min(std::fabs(plane), ri);
-      const double lj = std::min(std::fabs(r - plane), rj);
-      out.arm_i = li;
-      out.arm_j = lj;
-      const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1],
-                           li * wi[2] + lj * wj[2]};
-      double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
-                        -vrel[2] + w[0] * n[1] - w[1] * n[0]};
-      const double sn = dot3(slip, n);
-      for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
-      tangential_spring(ft, kt, slip, dt, p.mu * out.fne);
-      if (advance)
-        for (int k = 0; k < 3; k++) stored[k] = ft[k];
-    } else if (advance) {
+template <NormalLaw NORMAL>
+WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairParams &p,
+                                                double kn, double previous_overlap, double *hist,
+                                                bool advance, PairForces &out) const
+{
+  double *ft = out.ft;
+  double *stored = hist + layout.tangential;
+  if (!m.contact) {
+    if (advance)
       for (int k = 0; k < 3; k++) stored[k] = 0.0;
+    return;
+  }
+  const double *n = out.n;
+  for (int k = 0; k < 3; k++) ft[k] = stored[k];
+  follow_pair_rotation(ft, n, m.spin);
+  double kt = p.kt;
+  if constexpr (NORMAL == NormalLaw::HERTZ) {
+    kt = p.kt_ratio * kn;
+    // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
+    if (advance && out.overlap < previous_overlap) {
+      const double scale = std::sqrt(out.overlap / previous_overlap);
+      for (int k = 0; k < 3; k++) ft[k] *= scale;
     }
   }
+  // velocity of i's contact point relative to j's (MODEL 2.4):
+  // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
+  // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
+  const double ri = m.ri, rj = m.rj;
+  const double plane = (m.rsq + ri * ri - rj * rj) * 0.5 * m.rinv;    // signed, from i
+  const double li = std::min(std::fabs(plane), ri);
+  const double lj = std::min(std::fabs(m.r - plane), rj);
+  out.arm_i = li;
+  out.arm_j = lj;
+  const double *wi = m.wi, *wj = m.wj, *vrel = m.vrel;
+  const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1], li * wi[2] + lj * wj[2]};
+  double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
+                    -vrel[2] + w[0] * n[1] - w[1] * n[0]};
+  const double sn = dot3(slip, n);
+  for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
+  tangential_spring(ft, kt, slip, m.dt, p.mu * out.fne);
+  if (advance)
+    for (int k = 0; k < 3; k++) stored[k] = ft[k];
+}
 
-  // rolling and pivoting springs, limits on the elastic normal force (MODEL 2.5)
+/* ----------------------------------------------------------------------
+   rolling and pivoting springs, limits on the elastic normal force
+   (MODEL 2.5); the stored moments are cleared out of contact
+------------------------------------------------------------------------- */
 
-  if constexpr (RPR) {
-    double *stored_roll = hist + layout.rolling;
-    double &stored_pivot = hist[layout.pivoting];
-    if (contact) {
-      double roll[3] = {stored_roll[0], stored_roll[1], stored_roll[2]};
-      follow_pair_rotation(roll, n, spin);
-      double rate[3] = {wi[0] - wj[0], wi[1] - wj[1], wi[2] - wj[2]};
-      const double pivot_rate = dot3(rate, n);
-      for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
-      moment_spring(roll, p.k_roll, rate, dt, p.mu_roll * out.fne);
-      double pivot = stored_pivot + p.k_pivot * pivot_rate * dt;
-      const double pivot_limit = p.mu_pivot * out.fne;
-      pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
-      for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
-      if (advance) {
-        for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
-        stored_pivot = pivot;
-      }
-    } else if (advance) {
+WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const PairParams &p,
+                                                      double *hist, bool advance,
+                                                      PairForces &out) const
+{
+  double *stored_roll = hist + layout.rolling;
+  double &stored_pivot = hist[layout.pivoting];
+  if (!m.contact) {
+    if (advance) {
       for (int k = 0; k < 3; k++) stored_roll[k] = 0.0;
       stored_pivot = 0.0;
     }
+    return;
+  }
+  const double *n = out.n;
+  double roll[3] = {stored_roll[0], stored_roll[1], stored_roll[2]};
+  follow_pair_rotation(roll, n, m.spin);
+  double rate[3] = {m.wi[0] - m.wj[0], m.wi[1] - m.wj[1], m.wi[2] - m.wj[2]};
+  const double pivot_rate = dot3(rate, n);
+  for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
+  moment_spring(roll, p.k_roll, rate, m.dt, p.mu_roll * out.fne);
+  double pivot = stored_pivot + p.k_pivot * pivot_rate * m.dt;
+  const double pivot_limit = p.mu_pivot * out.fne;
+  pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
+  for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
+  if (advance) {
+    for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
+    stored_pivot = pivot;
   }
 }
 
@@ -869,32 +887,9 @@ void PairWetgran::setup()
 }
 
 /* ----------------------------------------------------------------------
-   Velocity Verlet is stable for an oscillator of angular frequency w while dt < 2/w, with
-   viscous damping ratio zeta while dt < (2/w)(sqrt(1 + zeta^2) - zeta). Modes of a pair of
-   masses m_i, m_j (m_ij reduced), I = 0.4 m R^2: normal K_N/m_ij; sliding with rolling,
-   K_T (1/m_ij + R_i^2/I_i + R_j^2/I_j); relative rotation K (1/I_i + 1/I_j). Hertz K_N at
-   the given overlap (a length).
+   critical steps of the grains present and of the contacts present
+   (Wetgran::pair_critical_step, wetgran_timestep.h)
 ------------------------------------------------------------------------- */
-
-double PairWetgran::pair_critical_step(const PairParams &p, double mi, double mj, double ri,
-                                       double rj, double overlap) const
-{
-  const double dij = 4.0 * ri * rj / (ri + rj);
-  const double meff = mi * mj / (mi + mj);
-  const double kn = normal_law == NormalLaw::HERTZ ? hertz_normal(p.hertz, dij, overlap).stiffness
-                                                   : p.kn;
-  const double zeta = p.damping;
-  double dt = 2.0 / std::sqrt(kn / meff) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-  const double ii = INERTIA_FACTOR * mi * ri * ri, ij = INERTIA_FACTOR * mj * rj * rj;
-  if (friction_on) {
-    const double kt = normal_law == NormalLaw::HERTZ ? p.kt_ratio * kn : p.kt;
-    const double inverse_mass = 1.0 / meff + ri * ri / ii + rj * rj / ij;
-    dt = std::min(dt, 2.0 / std::sqrt(kt * inverse_mass));
-  }
-  const double k_rotation = std::max(p.k_roll, p.k_pivot);
-  if (k_rotation > 0.0) dt = std::min(dt, 2.0 / std::sqrt(k_rotation * (1.0 / ii + 1.0 / ij)));
-  return dt;
-}
 
 double PairWetgran::critical_time_step(int &ci, int &cj, double overlap_fraction) const
 {
@@ -919,8 +914,8 @@ double PairWetgran::critical_time_step(int &ci, int &cj, double overlap_fraction
       const double mi = lightest[2 * i], mj = lightest[2 * j];
       if (mi == none || mj == none) continue;
       const double ri = lightest[2 * i + 1], rj = lightest[2 * j + 1];
-      const double dij = 4.0 * ri * rj / (ri + rj);
-      const double dt = pair_critical_step(params[i * nt + j], mi, mj, ri, rj, overlap * dij);
+      const double dt = pair_critical_step(params[i * nt + j], normal_law, friction_on, mi, mj, ri,
+                                           rj, overlap * pair_diameter(ri, rj));
       if (dt < critical) {
         critical = dt;
         ci = i;
@@ -951,11 +946,12 @@ double PairWetgran::contact_critical_step(double overlap_fraction, double &deepe
         const double ri = radius[i], rj = radius[j];
         const double gap = std::sqrt(dot3(del, del)) - ri - rj;
         if (!in_contact(gap)) continue;
-        const double dij = 4.0 * ri * rj / (ri + rj);
+        const double dij = pair_diameter(ri, rj);
         const double fraction = -gap / dij;
         local[1] = std::max(local[1], fraction);
-        const double dt = pair_critical_step(params[type[i] * nt + type[j]], rmass[i], rmass[j], ri,
-                                             rj, std::max(fraction, overlap_fraction) * dij);
+        const double dt =
+            pair_critical_step(params[type[i] * nt + type[j]], normal_law, friction_on, rmass[i],
+                               rmass[j], ri, rj, std::max(fraction, overlap_fraction) * dij);
         local[0] = std::min(local[0], dt);
       }
     }
@@ -1036,7 +1032,9 @@ double PairWetgran::rupture_range(double r1, double r2) const
 /* ----------------------------------------------------------------------
    what the pair (i, j) exerts now, i owned, j owned or ghost, from the
    stored history, which is read and never advanced; used by single() and
-   the analysis computes
+   the analysis computes. After the history fix laid its values out anew
+   (a mechanism change, at init) and before the next neighbor build, the
+   history comes from the fix's per-atom partner data.
 ------------------------------------------------------------------------- */
 
 bool PairWetgran::pair_forces(int i, int j, PairForces &out)
@@ -1044,6 +1042,12 @@ bool PairWetgran::pair_forces(int i, int j, PairForces &out)
   std::vector<double> &hist = history_buffer;
   hist.assign(std::max(1, layout.total()), 0.0);
   bool found = !fix_history || layout.total() == 0;
+  if (!found && !fix_history->neighbor_values_current()) {
+    // laid out anew since the last neighbor build: the per-atom copy holds the history
+    const double *src = fix_history->partner_values(i, atom->tag[j]);
+    if (src) std::copy_n(src, layout.total(), hist.begin());
+    found = true;
+  }
   if (!found) {
     // the pair is stored once: under i, or under the owned copy of j (partners are
     // matched by atom ID, since the other one may be a periodic image)
@@ -1111,9 +1115,8 @@ void PairWetgran::transfer_history(double *source, double *target, int /*itype*/
 void *PairWetgran::extract(const char *str, int &dim)
 {
   dim = 2;
-  if (strcmp(str, "gamma") == 0) return (void *) surface_tension;
-  if (strcmp(str, "damping") == 0) return (void *) damping_ratio;
-  if (strcmp(str, "mu") == 0) return (void *) friction_coeff;
+  for (auto &a : adapted)
+    if (strcmp(str, a.field->adapt) == 0) return (void *) a.values;
   return nullptr;
 }
 
@@ -1123,22 +1126,21 @@ void PairWetgran::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   const int nt = atom->ntypes + 1;
-  double buf[COEFF_PACKED_SIZE];
+  std::vector<double> buf(packed_size());
   for (int i = 1; i < nt; i++) {
     for (int j = i; j < nt; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (!setflag[i][j]) continue;
-      Coeff c = coeffs[i * nt + j];
-      c.surface_tension = surface_tension[i][j];
-      c.damping = damping_ratio[i][j];
-      c.mu = friction_coeff[i][j];
-      pack(c, buf);
-      fwrite(buf, sizeof(double), COEFF_PACKED_SIZE, fp);
+      pack(adapted_coeff(i, j), buf.data());
+      fwrite(buf.data(), sizeof(double), buf.size(), fp);
     }
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the coefficients are checked as pair_coeff checks them: a corrupt record
+   is refused, naming the type pair and the value
+------------------------------------------------------------------------- */
 
 void PairWetgran::read_restart(FILE *fp)
 {
@@ -1146,19 +1148,22 @@ void PairWetgran::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   const int nt = atom->ntypes + 1;
-  double buf[COEFF_PACKED_SIZE];
+  std::vector<double> buf(packed_size());
   for (int i = 1; i < nt; i++) {
     for (int j = i; j < nt; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j] != 0 && setflag[i][j] != 1)
+        error->all(FLERR, "Pair wetgran: restart file: types {} {}: corrupt record (flag {})", i,
+                   j, setflag[i][j]);
       if (!setflag[i][j]) continue;
-      if (me == 0) utils::sfread(FLERR, buf, sizeof(double), COEFF_PACKED_SIZE, fp, nullptr, error);
-      MPI_Bcast(buf, COEFF_PACKED_SIZE, MPI_DOUBLE, 0, world);
-      const Coeff c = unpack(buf);
-      coeffs[i * nt + j] = coeffs[j * nt + i] = c;
-      surface_tension[i][j] = surface_tension[j][i] = c.surface_tension;
-      damping_ratio[i][j] = damping_ratio[j][i] = c.damping;
-      friction_coeff[i][j] = friction_coeff[j][i] = c.mu;
+      if (me == 0) utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
+      MPI_Bcast(buf.data(), buf.size(), MPI_DOUBLE, 0, world);
+      Coeff c;
+      const std::string invalid = unpack(buf.data(), c);
+      if (!invalid.empty())
+        error->all(FLERR, "Pair wetgran: restart file: types {} {}: {}", i, j, invalid);
+      set_coeff(i, j, c);
     }
   }
 }
@@ -1167,6 +1172,9 @@ void PairWetgran::read_restart(FILE *fp)
 
 void PairWetgran::write_restart_settings(FILE *fp)
 {
+  const int version = RESTART_VERSION, nvalues = packed_size();
+  fwrite(&version, sizeof(int), 1, fp);
+  fwrite(&nvalues, sizeof(int), 1, fp);
   fwrite(&cutoff_user, sizeof(double), 1, fp);
   fwrite(&check_overlap, sizeof(double), 1, fp);
   const std::string signature = layout.signature();
@@ -1179,6 +1187,16 @@ void PairWetgran::write_restart_settings(FILE *fp)
 
 void PairWetgran::read_restart_settings(FILE *fp)
 {
+  int head[2] = {0, 0};    // version, values per type pair
+  if (comm->me == 0) utils::sfread(FLERR, head, sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(head, 2, MPI_INT, 0, world);
+  if (head[0] != RESTART_VERSION || head[1] != packed_size())
+    error->all(FLERR,
+               "Pair wetgran: the restart file holds no pair wetgran record of this version "
+               "(version word {:#x}, {} values per type pair; expected {:#x}, {}): written by "
+               "another WETGRAN version, or corrupt; write it again with this version",
+               static_cast<unsigned>(head[0]), head[1], static_cast<unsigned>(RESTART_VERSION),
+               packed_size());
   int n = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &cutoff_user, sizeof(double), 1, fp, nullptr, error);
@@ -1188,10 +1206,36 @@ void PairWetgran::read_restart_settings(FILE *fp)
   MPI_Bcast(&cutoff_user, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_overlap, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  // the checks of pair_style wetgran (settings())
+  if (!(cutoff_user >= 0.0) || !(check_overlap >= 0.0 && check_overlap < 1.0) || n < 0 ||
+      n > MAX_SIGNATURE)
+    error->all(FLERR,
+               "Pair wetgran: restart file: corrupt settings (cutoff {}, dtcheck {}, history "
+               "layout of {} characters)",
+               cutoff_user, check_overlap, n);
   restart_layout.assign(n, ' ');
   if (comm->me == 0 && n > 0)
     utils::sfread(FLERR, &restart_layout[0], sizeof(char), n, fp, nullptr, error);
   if (n > 0) MPI_Bcast(&restart_layout[0], n, MPI_CHAR, 0, world);
+}
+
+/* ----------------------------------------------------------------------
+   the Coeff of a type pair with the values fix adapt changes, and setting
+   both from one Coeff
+------------------------------------------------------------------------- */
+
+Coeff PairWetgran::adapted_coeff(int i, int j) const
+{
+  Coeff c = coeffs[i * (atom->ntypes + 1) + j];
+  for (const auto &a : adapted) a.field->set(c, a.values[i][j]);
+  return c;
+}
+
+void PairWetgran::set_coeff(int i, int j, const Coeff &c)
+{
+  const int nt = atom->ntypes + 1;
+  coeffs[i * nt + j] = coeffs[j * nt + i] = c;
+  for (auto &a : adapted) a.values[i][j] = a.values[j][i] = a.field->get(c);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1199,5 +1243,6 @@ void PairWetgran::read_restart_settings(FILE *fp)
 double PairWetgran::memory_usage()
 {
   const double nt = atom->ntypes + 1;
-  return Pair::memory_usage() + nt * nt * (sizeof(Coeff) + sizeof(PairParams) + 4 * sizeof(double));
+  return Pair::memory_usage() +
+      nt * nt * (sizeof(Coeff) + sizeof(PairParams) + (adapted.size() + 1) * sizeof(double));
 }
