@@ -4,6 +4,9 @@
 # The result: build/lmp and build/liblammps.so.
 
 include(${CMAKE_CURRENT_LIST_DIR}/LammpsOptions.cmake)
+# the unit tests run rigid bodies against grains (fix rigid: the effective mass of the
+# damping); the plugin uses no RIGID code, and the stock LAMMPS it loads into needs none
+set(PKG_RIGID ON CACHE BOOL "" FORCE)
 
 get_filename_component(_lammps_cmake_dir ${LAMMPS_SOURCE_DIR}/../cmake ABSOLUTE)
 add_subdirectory(${_lammps_cmake_dir} ${CMAKE_BINARY_DIR}/lammps)

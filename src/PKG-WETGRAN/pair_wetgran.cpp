@@ -57,7 +57,8 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
     rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
-    smallest_radius(0.0), warned_long_bridge(false), fix_history(nullptr),
+    smallest_radius(0.0), warned_long_bridge(false), fix_rigid(nullptr), frozen_bit(0),
+    body_masses_on(false), body_mass(nullptr), nmax_body(0), fix_history(nullptr),
     cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
@@ -70,6 +71,7 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
   nondefault_history_transfer = 1;    // parity per slot, see HistoryLayout
   single_extra = SINGLE_VALUES;
   svector = new double[SINGLE_VALUES];
+  comm_forward = 1;    // the body masses of ghost grains
 
   // placeholder that keeps the history fix at this position in the fix list
   modify->add_fix(HISTORY_DUMMY_ID + " all DUMMY");
@@ -81,6 +83,7 @@ PairWetgran::~PairWetgran()
 {
   if (copymode) return;
   delete[] svector;
+  memory->destroy(body_mass);
   const std::string id = fix_history ? HISTORY_FIX_ID : HISTORY_DUMMY_ID;
   if (modify->get_fix_by_id(id)) modify->delete_fix(id);
 
@@ -230,20 +233,28 @@ template <NormalLaw NORMAL> void PairWetgran::bind_capillary()
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY> void PairWetgran::bind_friction()
 {
   if (friction_on)
-    bind_kernels<NORMAL, CAPILLARY, true>(rpr_on);
+    bind_rpr<NORMAL, CAPILLARY, true>();
   else
-    bind_kernels<NORMAL, CAPILLARY, false>(rpr_on);
+    bind_rpr<NORMAL, CAPILLARY, false>();
 }
 
-template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION>
-void PairWetgran::bind_kernels(bool rpr)
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION> void PairWetgran::bind_rpr()
 {
-  if (rpr) {
-    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, true>;
-    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, true>;
+  if (rpr_on)
+    bind_kernels<NORMAL, CAPILLARY, FRICTION, true>();
+  else
+    bind_kernels<NORMAL, CAPILLARY, FRICTION, false>();
+}
+
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+void PairWetgran::bind_kernels()
+{
+  if (body_masses_on) {
+    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, RPR, true>;
+    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, RPR, true>;
   } else {
-    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, false>;
-    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, false>;
+    compute_kernel = &PairWetgran::eval<NORMAL, CAPILLARY, FRICTION, RPR, false>;
+    single_kernel = &PairWetgran::single_pair<NORMAL, CAPILLARY, FRICTION, RPR, false>;
   }
 }
 
@@ -336,10 +347,72 @@ void PairWetgran::init_style()
     cell_strain_rate = static_cast<const double *>(ifix->extract("strain_rate", dim));
   }
 
+  find_rigid_and_frozen();
+
   if (normal_law == NormalLaw::HERTZ)
     bind_capillary<NormalLaw::HERTZ>();
   else
     bind_capillary<NormalLaw::LINEAR>();
+}
+
+/* ----------------------------------------------------------------------
+   the effective mass of the damping with rigid bodies and frozen grains,
+   as pair gran/* and granular take it: the rigid-body fix (fix rigid,
+   rigid/small, ...; one at most) whose body masses count, and the grains
+   of the fix freeze groups
+------------------------------------------------------------------------- */
+
+void PairWetgran::find_rigid_and_frozen()
+{
+  fix_rigid = nullptr;
+  for (const auto &ifix : modify->get_fix_list()) {
+    if (!ifix->rigid_flag) continue;
+    if (fix_rigid)
+      error->all(FLERR,
+                 "Pair wetgran: fix {} and fix {} both integrate rigid bodies; the damping "
+                 "takes the body masses of one rigid-body fix (as pair gran/* do)",
+                 fix_rigid->id, ifix->id);
+    fix_rigid = ifix;
+  }
+  frozen_bit = 0;
+  for (const auto &ifix : modify->get_fix_by_style("^freeze")) frozen_bit |= ifix->groupbit;
+  body_masses_on = fix_rigid || frozen_bit;
+}
+
+/* ----------------------------------------------------------------------
+   the mass of the rigid body of each owned grain (0 outside a body), sent
+   to the ghosts; at each neighbor build, where grains change ranks
+------------------------------------------------------------------------- */
+
+void PairWetgran::update_body_masses()
+{
+  if (atom->nmax > nmax_body) {
+    memory->destroy(body_mass);
+    nmax_body = atom->nmax;
+    memory->create(body_mass, nmax_body, "pair:body_mass");
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  std::fill(body_mass, body_mass + nall, 0.0);
+  if (!fix_rigid) return;
+  int dim = 0;
+  const auto *body = static_cast<const int *>(fix_rigid->extract("body", dim));
+  const auto *masstotal = static_cast<const double *>(fix_rigid->extract("masstotal", dim));
+  if (!body || !masstotal)
+    error->all(FLERR, "Pair wetgran: fix {} gives no body masses before its setup", fix_rigid->id);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (body[i] >= 0) body_mass[i] = masstotal[body[i]];
+  comm->forward_comm(this);
+}
+
+int PairWetgran::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  for (int m = 0; m < n; m++) buf[m] = body_mass[list[m]];
+  return n;
+}
+
+void PairWetgran::unpack_forward_comm(int n, int first, double *buf)
+{
+  std::copy_n(buf, n, body_mass + first);
 }
 
 /* ----------------------------------------------------------------------
@@ -543,7 +616,7 @@ double PairWetgran::init_one(int i, int j)
    after a restart).
 ------------------------------------------------------------------------- */
 
-template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR, bool BODY_MASS>
 WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, double rsq,
                                           const GrainArrays &g, const PairParams &p, double *hist,
                                           bool advance, PairForces &out) const
@@ -583,9 +656,15 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
 
   const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
   const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
-  const double kn =
-      add_normal<NORMAL>(m, p, reduced_mass(g.rmass[i], g.rmass[j]), previous_overlap, hist,
-                         advance, out);
+  double meff;
+  if constexpr (BODY_MASS) {
+    const double mi = g.body_mass[i] > 0.0 ? g.body_mass[i] : g.rmass[i];
+    const double mj = g.body_mass[j] > 0.0 ? g.body_mass[j] : g.rmass[j];
+    meff = effective_mass(mi, mj, g.mask[i] & g.frozen_bit, g.mask[j] & g.frozen_bit);
+  } else {
+    meff = reduced_mass(g.rmass[i], g.rmass[j]);
+  }
+  const double kn = add_normal<NORMAL>(m, p, meff, previous_overlap, hist, advance, out);
   if constexpr (WET)
     if (bridge.present) add_capillary<CAPILLARY>(m, p.bridge, bridge.volume, out);
   if constexpr (FRICTION) add_tangential<NORMAL>(m, p, kn, previous_overlap, hist, advance, out);
@@ -724,7 +803,7 @@ WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const
 
 /* ---------------------------------------------------------------------- */
 
-template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR, bool BODY_MASS>
 void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
@@ -776,8 +855,8 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
       PairForces out;
       if (bridged || rsq <= reach * reach) {
         const double del[3] = {delx, dely, delz};
-        interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, rsq, grains, p, hist, update_history,
-                                                   out);
+        interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, rsq, grains, p, hist,
+                                                              update_history, out);
       }
       if (!out.interacting) {
         if (history && touch[jj] && update_history) {
@@ -819,21 +898,21 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
 
 /* ---------------------------------------------------------------------- */
 
-template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR, bool BODY_MASS>
 void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
                               PairForces &out) const
 {
   const double *xi = atom->x[i], *xj = atom->x[j];
   const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-  interact<NORMAL, CAPILLARY, FRICTION, RPR>(i, j, del, dot3(del, del), grain_arrays(), p, hist,
-                                             false, out);
+  interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, dot3(del, del), grain_arrays(),
+                                                        p, hist, false, out);
 }
 
 /* ---------------------------------------------------------------------- */
 
 GrainArrays PairWetgran::grain_arrays() const
 {
-  return {atom->v, atom->omega, atom->radius, atom->rmass};
+  return {atom->v, atom->omega, atom->radius, atom->rmass, body_mass, atom->mask, frozen_bit};
 }
 
 /* ---------------------------------------------------------------------- */
@@ -847,6 +926,7 @@ void PairWetgran::compute(int eflag, int vflag)
     reuse_rates = stored_rates_valid && fix_history && fix_history->velocities_unchanged();
   // grains inserted into an empty box (fix pour): the time step check once they exist
   if (!time_step_checked && atom->natoms > 0) check_time_step();
+  if (body_masses_on && neighbor->ago == 0) update_body_masses();
   (this->*compute_kernel)(eflag, vflag);
   if (vflag_fdotr) virial_fdotr_compute();
   if (fix_history && update->setupflag == 0) {
@@ -1243,5 +1323,6 @@ double PairWetgran::memory_usage()
 {
   const double nt = atom->ntypes + 1;
   return Pair::memory_usage() +
-      nt * nt * (sizeof(Coeff) + sizeof(PairParams) + (adapted.size() + 1) * sizeof(double));
+      nt * nt * (sizeof(Coeff) + sizeof(PairParams) + (adapted.size() + 1) * sizeof(double)) +
+      nmax_body * sizeof(double);
 }

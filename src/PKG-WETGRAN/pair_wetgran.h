@@ -53,6 +53,11 @@ namespace Wetgran {
     const double *const *omega;
     const double *radius;
     const double *rmass;
+    // kernels with BODY_MASS: the mass of the rigid body of each owned and ghost grain (0
+    // outside a body), and the grains of fix freeze groups (mask & frozen_bit)
+    const double *body_mass;
+    const int *mask;
+    int frozen_bit;
   };
 
   // The geometry and relative motion of one interacting pair, found once by the kernel and
@@ -103,6 +108,9 @@ class PairWetgran : public Pair {
   double radii2cut(double, double) override;
 #endif
 
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
@@ -143,15 +151,19 @@ class PairWetgran : public Pair {
   double rupture_range(double, double) const;
   void update_history_fix();
   void check_time_step();
+  void find_rigid_and_frozen();
+  void update_body_masses();
   Wetgran::Coeff adapted_coeff(int, int) const;
   void set_coeff(int, int, const Wetgran::Coeff &);
   [[noreturn]] void coincident_centres(int, int) const;
   [[noreturn]] void non_finite_force(int, int, double, double) const;
 
-  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
+            bool BODY_MASS>
   void eval(int, int);
 
-  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
+            bool BODY_MASS>
   WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::GrainArrays &,
                                const Wetgran::PairParams &, double *, bool,
                                Wetgran::PairForces &) const;
@@ -170,14 +182,18 @@ class PairWetgran : public Pair {
                                            const Wetgran::PairParams &, double *, bool,
                                            Wetgran::PairForces &) const;
 
-  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
+            bool BODY_MASS>
   void single_pair(int, int, const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;
 
-  // the kernel is chosen once per run: normal law x capillary law x friction x RPR
+  // the kernel is chosen once per run: normal law x capillary law x friction x RPR x the
+  // effective mass of rigid bodies and frozen grains
   template <Wetgran::NormalLaw NORMAL> void bind_capillary();
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY> void bind_friction();
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION>
-  void bind_kernels(bool rpr);
+  void bind_rpr();
+  template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
+  void bind_kernels();
 
   using ComputeKernel = void (PairWetgran::*)(int, int);
   using SingleKernel = void (PairWetgran::*)(int, int, const Wetgran::PairParams &, double *,
@@ -213,6 +229,15 @@ class PairWetgran : public Pair {
   std::vector<double> minrad, maxrad;    // radius range of each type
   double smallest_radius;                // over all grains (scaled meniscus volume)
   bool warned_long_bridge;               // D_r > R was reported
+
+  // effective mass of the damping as pair gran/* take it (doc: "Rigid bodies and frozen
+  // grains"): the rigid-body fix, the group bits of the fix freeze groups, and the mass of
+  // the body of each owned and ghost grain (0 outside a body), updated at each neighbor build
+  class Fix *fix_rigid;
+  int frozen_bit;
+  bool body_masses_on;    // the BODY_MASS kernels: a rigid-body fix or a fix freeze
+  double *body_mass;
+  int nmax_body;
 
   class FixWetgranHistory *fix_history;
   const double *cell_strain_rate;        // (dL/dt)/L of fix wetgran/cell per axis, or null

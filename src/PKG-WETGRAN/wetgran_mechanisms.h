@@ -26,6 +26,16 @@ namespace Wetgran {
   // MODEL 1: the reduced mass mu_ij = m_i m_j / (m_i + m_j)
   inline double reduced_mass(double mi, double mj) { return mi * mj / (mi + mj); }
 
+  // The effective mass of the damping as LAMMPS' pair gran/* and granular take it: m_i, m_j
+  // are the masses of the rigid bodies the grains belong to (their own outside a body), and
+  // against a frozen grain (fix freeze) the effective mass is the mobile grain's mass
+  inline double effective_mass(double mi, double mj, bool frozen_i, bool frozen_j)
+  {
+    if (frozen_j) return mi;
+    if (frozen_i) return mj;
+    return reduced_mass(mi, mj);
+  }
+
   struct Elastic {
     double force;        // F_Ne
     double stiffness;    // K_N = dF_Ne/d|h|

@@ -1,0 +1,128 @@
+// Parity with LAMMPS' granular pair styles on the same input: the effective mass of the damping
+// with rigid bodies and frozen grains (restitution against the closed form for the mass the
+// stock styles use, and equal to pair gran/hooke/history where the laws coincide).
+#include "wetgran_fixture.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace wetgran_test;
+
+namespace {
+
+const double KN = 4e11 * D;    // linear stiffness (force/distance)
+const double ZETA = 0.3;
+const double V0 = 0.01;    // approach speed
+const double DT = 1e-11;
+const int STEPS = 4000;    // about two contact durations
+
+// restitution of a linear spring-dashpot K x, gamma x' acting on a pair of reduced mass mu
+double linear_restitution(double gamma, double mu)
+{
+  const double zeta = gamma / (2 * std::sqrt(mu * KN));
+  return std::exp(-PI * zeta / std::sqrt(1 - zeta * zeta));
+}
+
+// grains of diameter D on the x axis at the given centres, atom IDs 1, 2, ... in order
+void grains_on_axis(Sim &s, const std::vector<double> &xs)
+{
+  const double box = 20 * D;
+  s.cmds("units si\natom_style sphere\natom_modify map array\nboundary p p p\n"
+         "comm_modify vel yes\n");
+  s.cmd("region box block " + num(-box) + " " + num(box) + " " + num(-box) + " " + num(box) + " " +
+        num(-box) + " " + num(box));
+  s.cmd("create_box 1 box");
+  for (const double x : xs) s.cmd("create_atoms 1 single " + num(x) + " 0 0");
+  s.cmd("set group all diameter " + num(D));
+  s.cmd("set group all density 2460");
+  s.cmd("neighbor " + num(0.1 * D) + " bin");
+  s.cmd("timestep " + num(DT));
+}
+
+// pair wetgran, or pair gran/hooke/history with the damping gamma_n = 2 zeta sqrt(K/m_eff)
+// that gives the same force for the effective mass m_eff of the stock style
+void linear_pair(Sim &s, bool stock, double meff)
+{
+  if (stock) {
+    s.cmd("pair_style gran/hooke/history " + num(KN) + " 0 " +
+          num(2 * ZETA * std::sqrt(KN / meff)) + " 0 0 0");
+    s.cmd("pair_coeff * *");
+  } else {
+    s.cmd("pair_style wetgran");
+    s.cmd("pair_coeff * * normal linear kn " + num(KN) + " damping " + num(ZETA));
+  }
+}
+
+// The grains meet half a step after the start: no step falls on a zero gap, where wetgran
+// (contact at h <= 0) and the stock styles (h < 0) differ by one step of damping.
+
+// grain 2 hits frozen grain 1 at speed V0; returns the velocity of grain 2 after the bounce
+double bounce_on_frozen(bool stock)
+{
+  Sim s;
+  grains_on_axis(s, {0.0, D + 1.5e-13});
+  const double m = grain_mass(D);
+  linear_pair(s, stock, m);    // the mobile grain's mass
+  s.cmds("group frozen id 1\nfix freeze frozen freeze\nfix nve all nve/sphere\n");
+  s.cmd("set atom 2 vx " + num(-V0));
+  s.cmd("run " + std::to_string(STEPS));
+  EXPECT_GT(s.eval("x[2]-x[1]"), D) << "the grains must have separated";
+  EXPECT_EQ(s.eval("vx[1]"), 0.0);
+  return s.eval("vx[2]");
+}
+
+// a rigid dimer (grains 1, 2, along x) hits grain 3 head on at speed V0; returns the
+// velocities of the body and of grain 3 after the impact
+std::vector<double> dimer_impact(bool stock, const std::string &rigid)
+{
+  Sim s;
+  // the grains of the dimer just apart (no contact inside the body)
+  grains_on_axis(s, {-2.001 * D - 1.5e-13, -D - 1.5e-13, 0.0});
+  const double m = grain_mass(D);
+  linear_pair(s, stock, 2 * m * m / (3 * m));    // body 2m against grain m
+  s.cmds("group dimer id 1 2\ngroup target id 3\nfix body_id all property/atom i_body\n"
+         "set group dimer i_body 1\n");
+  s.cmd("velocity dimer set " + num(V0) + " 0 0");
+  s.cmd("fix body dimer " + rigid);
+  s.cmd("fix nve target nve/sphere");
+  s.cmd("run " + std::to_string(STEPS));
+  EXPECT_GT(s.eval("x[3]-x[2]"), D) << "the grains must have separated";
+  EXPECT_NEAR(s.eval("vx[1]"), s.eval("vx[2]"), 1e-12 * V0) << "the dimer moves as one body";
+  return {s.eval("vx[2]"), s.eval("vx[3]")};
+}
+
+}    // namespace
+
+TEST(Parity, GrainBouncingOnFrozenGrain)
+{
+  // the stock styles damp against a frozen grain with the mobile grain's mass: the grain
+  // alone (mass m) is the oscillator
+  const double m = grain_mass(D);
+  const double gamma = 2 * ZETA * std::sqrt(m * KN);
+  const double v = bounce_on_frozen(false);
+  const double expected = linear_restitution(gamma, m);
+  EXPECT_NEAR(v / V0, expected, 2e-3 * expected);
+  EXPECT_NEAR(v, bounce_on_frozen(true), 1e-9 * V0) << "pair gran/hooke/history";
+}
+
+TEST(Parity, RigidDimerHittingGrain)
+{
+  // the stock styles damp with the mass of the body (2m) against the grain (m); the pair
+  // oscillates with the reduced mass of body and grain
+  const double m = grain_mass(D);
+  const double body = 2 * m;
+  const double gamma = 2 * ZETA * std::sqrt(body * m / (body + m) * KN);
+  const double expected = linear_restitution(gamma, body * m / (body + m));
+  for (const std::string rigid : {"rigid single", "rigid/small custom i_body"}) {
+    const auto v = dimer_impact(false, rigid);
+    EXPECT_NEAR((v[1] - v[0]) / V0, expected, 2e-3 * expected) << rigid;
+    // momentum: the body is twice as heavy as the grain
+    EXPECT_NEAR(body * v[0] + m * v[1], body * V0, 1e-9 * body * V0) << rigid;
+    const auto stock = dimer_impact(true, rigid);
+    EXPECT_NEAR(v[0], stock[0], 1e-9 * V0) << rigid << ": pair gran/hooke/history";
+    EXPECT_NEAR(v[1], stock[1], 1e-9 * V0) << rigid << ": pair gran/hooke/history";
+  }
+}
