@@ -276,6 +276,15 @@ void PairWetgran::init_style()
                "Pair wetgran does not support minimize: it has no energy and its history "
                "advances with time; relax with run and damping (fix viscous) instead");
 
+  // pair granular conducts heat between grains in contact (its heat sub-models), this style
+  // conducts none: fix heat/flow would heat or cool the grains only at walls, silently
+  for (const auto &ifix : modify->get_fix_by_style("^heat/flow"))
+    error->all(FLERR,
+               "Pair wetgran conducts no heat between grains, but fix {} (heat/flow) integrates "
+               "grain temperatures; use pair_style granular with a heat model (e.g. 'heat area "
+               "<conductance>') for heat conduction, or unfix {}",
+               ifix->id, ifix->id);
+
   // one normal law and one capillary law for all type pairs: they select the kernel
 
   const int ntypes = atom->ntypes;

@@ -22,10 +22,64 @@ using MathConst::RAD2DEG;
 // a contact angle below this many degrees, other than 0, was probably given in radians
 static constexpr double RADIAN_LIKE_DEGREES = 2.0;
 
-static constexpr const char *GROUPS[] = {"normal",  "damping",  "friction",
-                                         "rolling", "pivoting", "capillary"};
-
 static constexpr double INF = std::numeric_limits<double>::infinity();    // no bound
+
+// the groups of the grammar and what each takes, as the messages write it
+static constexpr const char *GROUP_SYNTAX[][2] = {
+    {"normal", "hertz E <E> nu <nu> | linear kn <K_N>"},
+    {"damping", "<zeta> | none"},
+    {"friction", "<mu> [kt <K_T> | ktratio <K_T/K_N>] | none"},
+    {"rolling", "<mu_R> k <K_R> | none"},
+    {"pivoting", "<mu_P> k <K_P> | none"},
+    {"capillary",
+     "maugis|soulie gamma <Gamma> theta <deg> volume <V_m> [scaled [<R_min>]] [rupture "
+     "willett|lian|herminghaus|<D_r>] [creation <D_c>] | none"}};
+
+// The keywords and models of pair granular (and pair gran/*) a user of those styles may write,
+// and what pair wetgran calls them or why it has none
+static constexpr const char *LAMMPS_NAMES[][2] = {
+    {"hooke", "is 'normal linear kn <K_N>' in pair wetgran"},
+    {"hertz", "is 'normal hertz E <E> nu <nu>' in pair wetgran (the stiffness from E and nu)"},
+    {"hertz/material", "is 'normal hertz E <E> nu <nu>' in pair wetgran"},
+    {"jkr",
+     "(adhesive contact) is not offered: the adhesion of pair wetgran is the capillary "
+     "bridge ('capillary maugis|soulie ...'); use pair_style granular for jkr"},
+    {"dmt",
+     "(adhesive contact) is not offered: the adhesion of pair wetgran is the capillary "
+     "bridge ('capillary maugis|soulie ...'); use pair_style granular for dmt"},
+    {"mdr", "(elasto-plastic contact) is not offered: use pair_style granular for mdr"},
+    {"tangential",
+     "is the 'friction' group of pair wetgran: 'friction <mu> [kt <K_T> | ktratio "
+     "<K_T/K_N>]' (an incremental spring with the Coulomb limit, no tangential "
+     "damping)"},
+    {"twisting", "is the 'pivoting' group of pair wetgran: 'pivoting <mu_P> k <K_P>'"},
+    {"sds",
+     "(rolling or twisting model) is the spring of wetgran's 'rolling <mu_R> k <K_R>' and "
+     "'pivoting <mu_P> k <K_P>': mu_R and mu_P are lengths (about mu R_eff of sds) and K_R "
+     "and K_P torques per radian (about k R_eff^2), with no damping"},
+    {"marshall", "(twisting model) is not offered: use wetgran's 'pivoting <mu_P> k <K_P>'"},
+    {"heat",
+     "is not offered: pair wetgran conducts no heat between grains; use pair_style "
+     "granular with a heat model for heat conduction"},
+    {"cutoff", "is a setting of pair_style wetgran: 'pair_style wetgran cutoff <distance>'"},
+    {"limit_damping", "is not offered: the normal damping of pair wetgran is never limited"},
+    {"synchronized_verlet", "is not offered by pair wetgran"},
+    {"velocity",
+     "(damping model) is not offered: pair wetgran damps with a fraction of the "
+     "critical damping, 'damping <zeta>'"},
+    {"mass_velocity",
+     "(damping model) is not offered: pair wetgran damps with a fraction of the "
+     "critical damping, 'damping <zeta>'"},
+    {"viscoelastic",
+     "(damping model) is not offered: pair wetgran damps with a fraction of the "
+     "critical damping, 'damping <zeta>'"},
+    {"tsuji",
+     "(damping model) is not offered: pair wetgran damps with a fraction of the critical "
+     "damping, 'damping <zeta>'"},
+    {"coeff_restitution",
+     "(damping model) is not offered: pair wetgran damps with a fraction zeta "
+     "of the critical damping, 'damping <zeta>' (for linear contacts e = "
+     "exp(-pi zeta / sqrt(1 - zeta^2)))"}};
 
 /* ----------------------------------------------------------------------
    the fields of Coeff (doc/pair_wetgran.rst), in the order of restart files
@@ -220,10 +274,39 @@ std::string Wetgran::unpack(const double *buf, Coeff &c)
 
 bool Wetgran::is_group_keyword(const std::string &word)
 {
-  return std::find(std::begin(GROUPS), std::end(GROUPS), word) != std::end(GROUPS);
+  for (const auto &g : GROUP_SYNTAX)
+    if (word == g[0]) return true;
+  return false;
 }
 
 namespace {
+
+// "; pair granular's '<word>' <what wetgran calls it>" for a name of LAMMPS' granular styles,
+// else ""
+std::string lammps_name_hint(const std::string &word)
+{
+  for (const auto &name : LAMMPS_NAMES)
+    if (word == name[0]) return fmt::format("; pair granular's '{}' {}", word, name[1]);
+  return "";
+}
+
+// what group `group` takes
+std::string group_syntax(const std::string &group)
+{
+  for (const auto &g : GROUP_SYNTAX)
+    if (group == g[0]) return g[1];
+  return "";
+}
+
+// the groups, and what `group` takes (none when ""), for the messages of an unknown keyword
+std::string groups_text(const std::string &group)
+{
+  std::vector<std::string> names;
+  for (const auto &g : GROUP_SYNTAX) names.emplace_back(g[0]);
+  std::string text = "the groups are " + utils::join_words(names, ", ");
+  if (!group.empty()) text += fmt::format("; '{}' takes {}", group, group_syntax(group));
+  return text;
+}
 
 // Cursor over the words of one source (a pair_coeff line or a material file).
 class Reader {
@@ -270,6 +353,14 @@ class Reader {
   }
 
   bool next_is_number() const { return !done() && is_number(words[pos]); }
+
+  // the first value of `group` must be a number or 'none' (not a model of pair granular)
+  void expect_value(const std::string &group) const
+  {
+    if (done() || next_is_number() || next_is("none")) return;
+    fail(fmt::format("'{}' takes {}, got '{}'{}", group, group_syntax(group), words[pos],
+                     lammps_name_hint(words[pos])));
+  }
   bool next_is(const std::string &key) const { return !done() && words[pos] == key; }
 
   void warn(const std::string &msg) const
@@ -319,12 +410,14 @@ void parse_normal(Reader &in, Coeff &c)
     c.kn = in.number("normal linear", "kn");
     in.check("normal linear", "kn", c, c.kn);
   } else {
-    in.fail(fmt::format("unknown normal law '{}' (expected hertz or linear)", law));
+    in.fail(fmt::format("unknown normal law '{}' (expected hertz or linear){}", law,
+                        lammps_name_hint(law)));
   }
 }
 
 void parse_damping(Reader &in, Coeff &c)
 {
+  in.expect_value("damping");
   c.damped = !in.next_is("none");
   if (!c.damped) {
     in.next_word("none");
@@ -339,6 +432,7 @@ void parse_friction(Reader &in, Coeff &c)
 {
   c.kt_mode = TangentialStiffness::DEFAULT_RATIO;
   c.kt = c.mu = 0.0;
+  in.expect_value("friction");
   c.friction = !in.next_is("none");
   if (!c.friction) {
     in.next_word("none");
@@ -365,6 +459,7 @@ void parse_resistance(Reader &in, const std::string &group, const Coeff &c, bool
                       double &k)
 {
   mu = k = 0.0;
+  in.expect_value(group);
   on = !in.next_is("none");
   if (!on) {
     in.next_word("none");
@@ -449,7 +544,9 @@ void parse_capillary(Reader &in, Coeff &c)
       c.creation_distance = in.number(group, key);
       in.check("capillary", key, c, c.creation_distance);
     } else {
-      in.fail(fmt::format("unknown keyword '{}' in '{}'", key, group));
+      in.fail(fmt::format("unknown keyword '{}' in '{}' (expected gamma, theta, volume, scaled, "
+                          "rupture, creation or a group){}",
+                          key, group, lammps_name_hint(key)));
     }
   }
   if (!have_gamma) in.fail(fmt::format("'{}' requires 'gamma <surface tension>'", group));
@@ -466,9 +563,8 @@ void Wetgran::parse_groups(const std::vector<std::string> &words, size_t first, 
   while (!in.done()) {
     const std::string group = in.next_word("group");
     if (!is_group_keyword(group))
-      in.fail(fmt::format("unknown keyword '{}' (expected one of normal, damping, friction, "
-                          "rolling, pivoting, capillary)",
-                          group));
+      in.fail(fmt::format("unknown keyword '{}' ({}){}", group, groups_text(""),
+                          lammps_name_hint(group)));
     if (std::find(seen.begin(), seen.end(), group) != seen.end())
       in.fail(fmt::format("group '{}' given twice", group));
     seen.push_back(group);
@@ -487,6 +583,7 @@ void Wetgran::parse_groups(const std::vector<std::string> &words, size_t first, 
       parse_capillary(in, c);
 
     if (!in.done() && !is_group_keyword(in.peek()))
-      in.fail(fmt::format("unknown keyword '{}' after group '{}'", in.peek(), group));
+      in.fail(fmt::format("unknown keyword '{}' after group '{}' ({}){}", in.peek(), group,
+                          groups_text(group), lammps_name_hint(in.peek())));
   }
 }

@@ -126,3 +126,69 @@ TEST(Parity, RigidDimerHittingGrain)
     EXPECT_NEAR(v[1], stock[1], 1e-9 * V0) << rigid << ": pair gran/hooke/history";
   }
 }
+
+// pair granular's heat sub-models conduct heat between grains, pair wetgran conducts none: fix
+// heat/flow with it is refused rather than heating the grains only at walls
+TEST(Parity, HeatFlowIsRefused)
+{
+  const auto msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6 * D, "normal hertz E 70e9 nu 0.3");
+    s.cmds("fix temp all property/atom temperature heatflow\nfix heat all heat/flow constant 1\n"
+           "fix nve all nve/sphere\nrun 0\n");
+  });
+  EXPECT_NE(msg.find("Pair wetgran conducts no heat between grains, but fix heat (heat/flow) "
+                     "integrates grain temperatures; use pair_style granular with a heat model"),
+            std::string::npos)
+      << msg;
+}
+
+// the names of pair granular: what pair wetgran calls them, or that it has no such model
+TEST(Parity, NamesOfPairGranularInErrors)
+{
+  const std::string normal = "normal hertz E 70e9 nu 0.3 ";
+  const std::string groups =
+      "the groups are normal, damping, friction, rolling, pivoting, capillary";
+  auto err = [](const std::string &coeff) {
+    return error_message([&](Sim &s) {
+      two_grains(s, D, D, 1e-6, coeff);
+    });
+  };
+  struct Case {
+    std::string coeff;
+    std::vector<std::string> parts;    // each must be in the message
+  } cases[] = {
+      {normal + "friction 0.3 heat area 1",
+       {"unknown keyword 'heat' after group 'friction' (" + groups +
+            "; 'friction' takes <mu> [kt <K_T> | ktratio <K_T/K_N>] | none)",
+        "pair granular's 'heat' is not offered: pair wetgran conducts no heat between grains"}},
+      {normal + "twisting sds 1 0 0.1",
+       {"unknown keyword 'twisting' after group 'normal'",
+        "pair granular's 'twisting' is the 'pivoting' group of pair wetgran: 'pivoting <mu_P> k "
+        "<K_P>'"}},
+      {normal + "tangential linear_history 1 0 0.3",
+       {"pair granular's 'tangential' is the 'friction' group of pair wetgran"}},
+      {normal + "rolling sds 1 0 0.1",
+       {"'rolling' takes <mu_R> k <K_R> | none, got 'sds'",
+        "mu_R and mu_P are lengths (about mu R_eff of sds)"}},
+      {normal + "damping tsuji 0.5",
+       {"'damping' takes <zeta> | none, got 'tsuji'",
+        "pair granular's 'tsuji' (damping model) is not offered"}},
+      {"hertz/material 70e9 0.3 0.3",
+       {"unknown keyword 'hertz/material' (" + groups + ")",
+        "pair granular's 'hertz/material' is 'normal hertz E <E> nu <nu>' in pair wetgran"}},
+      {"normal hooke 1000 0.5", {"pair granular's 'hooke' is 'normal linear kn <K_N>'"}},
+      {"normal jkr 70e9 0.3 0.3 0.1",
+       {"unknown normal law 'jkr' (expected hertz or linear)",
+        "not offered: the adhesion of pair wetgran is the capillary bridge",
+        "use pair_style granular for jkr"}},
+      {"normal dmt 70e9 0.3 0.3 0.1", {"use pair_style granular for dmt"}},
+      {"normal mdr 70e9 0.3 1e8 0.5 0.1 0.1", {"not offered: use pair_style granular for mdr"}},
+      {normal + "cutoff 1e-4",
+       {"pair granular's 'cutoff' is a setting of pair_style wetgran: 'pair_style wetgran cutoff "
+        "<distance>'"}},
+  };
+  for (const auto &c : cases) {
+    const auto msg = err(c.coeff);
+    for (const auto &part : c.parts) EXPECT_NE(msg.find(part), std::string::npos) << msg;
+  }
+}
