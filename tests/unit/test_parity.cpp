@@ -192,3 +192,42 @@ TEST(Parity, NamesOfPairGranularInErrors)
     for (const auto &part : c.parts) EXPECT_NE(msg.find(part), std::string::npos) << msg;
   }
 }
+
+// Bridges inside a rigid body: the pairs of one body act on the body as on any grains (their
+// forces cancel), as in pair gran/*; neigh_modify exclude drops them from the neighbor list,
+// and the analysis then counts only the bridge that acts
+TEST(Parity, BridgesInsideARigidBodyExcluded)
+{
+  for (const bool exclude : {false, true}) {
+    Sim s;
+    // a dimer of touching wet grains 1, 2 and grain 3 touching grain 2
+    grains_on_axis(s, {-D, 0.0, D * (1 - 1e-6)});
+    s.cmd("pair_style wetgran");
+    s.cmd("pair_coeff * * normal hertz E 70e9 nu 0.3 capillary maugis gamma " + num(GAMMA) +
+          " theta 0 volume " + num(VM));
+    s.cmds("group dimer id 1 2\ngroup target id 3\nfix body dimer rigid single\n"
+           "fix nve target nve/sphere\ncompute c all wetgran/contacts\n");
+    if (exclude) s.cmd("neigh_modify exclude group dimer dimer");
+    s.cmd("run 0");
+    EXPECT_EQ(s.eval("c_c[8]"), exclude ? 1.0 : 2.0) << "bridges, exclude " << exclude;
+    EXPECT_EQ(s.eval("c_c[7]"), exclude ? 1.0 : 2.0) << "contacts, exclude " << exclude;
+  }
+}
+
+// 2d runs with the 3d sphere laws, as LAMMPS' granular styles do: two grains held by a Maugis
+// bridge (F_cap = -F_0 in contact) settle at the overlap where the Hertz force balances F_0
+TEST(Parity, TwoDimensionalEquilibriumOfABridgedContact)
+{
+  Sim s;
+  s.cmd("dimension 2");
+  two_grains(s, D, D, 0.0,
+             "normal hertz E 70e9 nu 0.3 damping 0.5 capillary maugis gamma " + num(GAMMA) +
+                 " theta 0 volume " + num(VM));
+  s.cmds("fix nve all nve/sphere\nfix 2d all enforce2d\n");
+  s.cmd("run 20000");
+  // (E~/3) sqrt(d) delta^(3/2) = F_0 = pi d Gamma
+  const double etilde = E / (1 - NU * NU);
+  const double expected = std::pow(3 * F0 / (etilde * std::sqrt(D)), 2.0 / 3.0);
+  EXPECT_NEAR(D - s.eval("x[2]-x[1]"), expected, 1e-6 * expected);
+  EXPECT_NEAR(s.eval("vx[2]-vx[1]"), 0.0, 1e-12);
+}
