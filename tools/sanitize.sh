@@ -11,7 +11,10 @@
 # <build dir>/sanitizer-reports/{asan,ubsan}.<program>.<pid>; every run starts with that
 # folder empty. Exit status 0 only when every test passed and no report was written.
 # WETGRAN_SANITIZE_JOBS (default 2) sets the build and ctest parallelism,
-# WETGRAN_SANITIZE_CTEST_ARGS adds ctest arguments (e.g. "-R Normal").
+# WETGRAN_SANITIZE_CTEST_ARGS adds ctest arguments (e.g. "-R Normal"),
+# WETGRAN_SANITIZE_EXCLUDE (default: the campaign tests, which drive through Snakemake and
+# Slurm the same LAMMPS runs as the study tests, at several times their cost) the tests left
+# out ("" for none).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -66,8 +69,10 @@ echo "sanitize: configured and built in $(( built - start )) s"
 
 set +e
 # shellcheck disable=SC2086
+exclude=${WETGRAN_SANITIZE_EXCLUDE-tools.test_wetgran_campaign}
 nice -n 10 ctest --test-dir "$build" --output-on-failure -j "$jobs" \
-  ${WETGRAN_SANITIZE_CTEST_ARGS:-} 2>&1 | tee "$build/sanitize-ctest.log"
+  ${exclude:+-E "$exclude"} ${WETGRAN_SANITIZE_CTEST_ARGS:-} 2>&1 |
+  tee "$build/sanitize-ctest.log"
 ctest_rc=${PIPESTATUS[0]}
 set -e
 finished=$(date +%s)
