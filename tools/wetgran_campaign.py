@@ -429,11 +429,13 @@ def run_one(out, sample, seed):
         sys.exit(128 + signum)
 
     signal.signal(signal.SIGTERM, stop)
-    tail = []
+    tail, message = [], None
     for line in child.stdout:
         sys.stdout.write(line)
         sys.stdout.flush()
         tail = (tail + [line.rstrip()])[-20:]
+        if message is None and line.startswith("wetgran_study.py:"):
+            message = line.rstrip()    # the driver's own error (its details may follow)
     rc = child.wait()
     cost = run_cost(folder, campaign.ranks)
     cost.update(sample=sample, seed=seed, ranks=campaign.ranks, N=campaign.N,
@@ -455,9 +457,8 @@ def run_one(out, sample, seed):
         cost["error"] = tail[-8:]
         _write_json(marks["failed"], cost)
         # the driver's own message (wetgran_study.py: ...), else LAMMPS' ERROR line
-        why = next((t for t in tail if t.startswith("wetgran_study.py:")),
-                   next((t for t in reversed(tail) if "ERROR" in t),
-                        tail[-1] if tail else f"exit {rc}"))
+        why = message or next((t for t in reversed(tail) if "ERROR" in t),
+                              tail[-1] if tail else f"exit {rc}")
         _progress(out, f"FAILED {label} (exit {rc}): {why}; log: "
                       f"{os.path.join(out, 'logs', f'{sample}-seed{seed}.log')}")
     os.remove(marks["running"])

@@ -71,6 +71,11 @@ series:
 """
 
 
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
 def rows(path):
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
@@ -345,7 +350,7 @@ class SmokeCampaign(unittest.TestCase):
                                  stderr=subprocess.DEVNULL)
         log = os.path.join(out, "progress.log")
         deadline = time.time() + 600
-        while time.time() < deadline and not (os.path.exists(log) and "done " in open(log).read()):
+        while time.time() < deadline and not (os.path.exists(log) and "done " in read(log)):
             time.sleep(0.5)
         # everything the campaign started: driver, Snakemake, the runs and LAMMPS
         subprocess.run(["pkill", "-9", "-f", out])
@@ -355,10 +360,10 @@ class SmokeCampaign(unittest.TestCase):
         self.assertEqual(len(finished), 1, "expected one finished run at the kill")
         first = finished[0]
         table = os.path.join(wc.run_dir(out, *first), "states.csv")
-        before = (os.stat(table).st_mtime_ns, open(table).read())
+        before = (os.stat(table).st_mtime_ns, read(table))
         r = subprocess.run(argv, env=ENV, capture_output=True, text=True, timeout=900)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertEqual((os.stat(table).st_mtime_ns, open(table).read()), before)
+        self.assertEqual((os.stat(table).st_mtime_ns, read(table)), before)
         self.assertNotIn(f"done   {first[0]} seed {first[1]}:", r.stdout)
         for sample in ("F30V1Vm3", "F30V2Vm3"):
             for k in (1,):
