@@ -41,6 +41,7 @@ import io
 import json
 import math
 import os
+import shutil
 import signal
 import socket
 import statistics
@@ -404,13 +405,21 @@ def _progress(out, line):
 
 def run_one(out, sample, seed):
     """One specimen of one sample (the Snakefile's rule): wetgran_study.py in
-    DIR/runs/SAMPLE/seed<k>, then run.json on success, failed.json otherwise."""
+    DIR/runs/SAMPLE/seed<k>, then run.json (Snakemake's output) and finished.json (the same
+    record, the run's own) on success, failed.json otherwise."""
     campaign = from_folder(out)
     if sample not in campaign.samples or seed not in campaign.seeds:
         raise CampaignError(f"{sample} seed {seed} is not a run of campaign {campaign.name}")
     folder = run_dir(out, sample, seed)
     os.makedirs(folder, exist_ok=True)
-    marks = {k: os.path.join(folder, f"{k}.json") for k in ("run", "failed", "running")}
+    marks = {k: os.path.join(folder, f"{k}.json")
+             for k in ("run", "failed", "running", "finished")}
+    if os.path.exists(marks["finished"]):
+        # the run finished, but Snakemake was stopped before it recorded the job as complete
+        # and so reruns it: give back its record, touch nothing else
+        shutil.copyfile(marks["finished"], marks["run"])
+        print(f"{sample} seed {seed}: finished before ({marks['finished']})")
+        return 0
     for k in ("run", "failed"):
         if os.path.exists(marks[k]):
             os.remove(marks[k])
@@ -448,7 +457,8 @@ def run_one(out, sample, seed):
         limited = cost["stages"] - cost["states_eq"]
         note = (f", {limited} state(s) NOT in equilibrium (step limit; left out of the "
                 "ensemble)" if limited else "")
-        _write_json(marks["run"], cost)
+        _write_json(marks["finished"], cost)
+        shutil.copyfile(marks["finished"], marks["run"])
         _progress(out, f"done   {label}: {cost['states_eq']}/{cost['stages']} states in "
                       f"equilibrium, {(cost['preparation_steps'] + cost['stage_steps']) / 1e6:.2f}M"
                       f" steps, {cost['wall_s']:.0f} s, {cost['core_hours']:.3f} core-h "
