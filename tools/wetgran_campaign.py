@@ -33,13 +33,11 @@ failed and left runs, the core-hours spent and an estimate of the core-hours lef
 
 import argparse
 import contextlib
-import csv
 import difflib
 import getpass
 import glob
 import io
 import json
-import math
 import os
 import shutil
 import signal
@@ -55,6 +53,7 @@ SOURCE = os.path.dirname(TOOLS)
 SNAKEFILE = os.path.join(SOURCE, "campaigns", "Snakefile")
 sys.path.insert(0, TOOLS)
 
+import wetgran_ensemble as we  # noqa: E402
 import wetgran_series  # noqa: E402
 from wetgran_series import PARAMETERS  # noqa: E402
 import wetgran_study as ws  # noqa: E402
@@ -223,17 +222,16 @@ class Campaign:
 
     def stages(self, sample):
         """The number of stages after the preparation of a sample's program."""
-        out = io.StringIO()
-        with contextlib.redirect_stdout(out):
-            ws.main(self.study_argv(sample, 1, os.devnull) + ["--show"])
-        return sum(1 for line in out.getvalue().splitlines()[1:] if line.strip())
+        return self._stages[sample]
 
     def check_runs(self):
-        """Every sample's command as wetgran_study.py itself would accept it."""
+        """Every sample's command as wetgran_study.py itself would accept it; keeps the
+        number of stages of each sample's program (the lines its --show prints)."""
+        self._stages = {}
         for sample in self.samples:
-            err = io.StringIO()
+            out, err = io.StringIO(), io.StringIO()
             try:
-                with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+                with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
                     rc = ws.main(self.study_argv(sample, 1, os.devnull) + ["--show"])
             except SystemExit as stop:
                 rc = stop.code
@@ -241,6 +239,8 @@ class Campaign:
                 msg = err.getvalue().strip().splitlines()
                 raise CampaignError(f"{self.source}: the runs of {sample} would fail: "
                                     f"{msg[-1] if msg else f'exit {rc}'}")
+            self._stages[sample] = sum(1 for line in out.getvalue().splitlines()[1:]
+                                       if line.strip())
 
     def resolved(self):
         return {"name": self.name, "description": self.description, "N": self.N,
@@ -366,18 +366,11 @@ def run_dir(out, sample, seed):
 
 
 def _rows(path):
-    if not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    return we.read_rows(path) if os.path.exists(path) else []
 
 
 def _num(row, key):
-    try:
-        v = float(row.get(key, ""))
-    except (TypeError, ValueError):
-        return 0.0
-    return v if math.isfinite(v) else 0.0
+    return we.number(row, key) or 0.0
 
 
 def run_cost(folder, ranks):
@@ -390,8 +383,7 @@ def run_cost(folder, ranks):
     wall = sum(_num(r, "wall_s") for r in states)
     return {"prepared": bool(prep), "preparation_steps": int(prep_steps),
             "preparation_wall_s": prep_wall, "stages": len(states), "stage_steps": int(steps),
-            "stage_wall_s": wall, "states_eq": sum(r.get("equilibrium") in ("1", "1.0")
-                                                   for r in states),
+            "stage_wall_s": wall, "states_eq": sum(map(we.in_equilibrium, states)),
             "core_hours": (prep_wall + wall) * ranks / 3600}
 
 
