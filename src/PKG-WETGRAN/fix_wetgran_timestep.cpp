@@ -61,17 +61,18 @@ FixWetgranTimestep::FixWetgranTimestep(LAMMPS *lmp, int narg, char **arg) :
       fraction = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (fraction <= 0.0 || fraction > 1.0)
         error->all(FLERR, "Fix wetgran/timestep: 'fraction' must be in (0, 1], got {}", fraction);
-    } else if (key == "overlap") {
+    } else if (key == "dtoverlap") {
       min_overlap = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (min_overlap <= 0.0 || min_overlap >= 1.0)
-        error->all(FLERR, "Fix wetgran/timestep: 'overlap' must be in (0, 1), got {}", min_overlap);
+        error->all(FLERR, "Fix wetgran/timestep: 'dtoverlap' must be in (0, 1), got {}",
+                   min_overlap);
     } else if (key == "max") {
       dt_max = parse_number("Fix wetgran/timestep", key, arg[iarg + 1], error);
       if (dt_max <= 0.0)
         error->all(FLERR, "Fix wetgran/timestep: 'max' must be > 0, got {}", dt_max);
     } else {
       error->all(FLERR,
-                 "Fix wetgran/timestep: unknown keyword '{}' (expected fraction, overlap, max)",
+                 "Fix wetgran/timestep: unknown keyword '{}' (expected fraction, dtoverlap, max)",
                  key);
     }
     iarg += 2;

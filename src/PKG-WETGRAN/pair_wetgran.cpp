@@ -124,7 +124,7 @@ void PairWetgran::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style wetgran [cutoff <distance>] [dtcheck <overlap/d> | dtcheck no]
+   pair_style wetgran [cutoff <distance>] [dtoverlap <overlap/d> | dtoverlap no]
 ------------------------------------------------------------------------- */
 
 void PairWetgran::settings(int narg, char **arg)
@@ -140,20 +140,20 @@ void PairWetgran::settings(int narg, char **arg)
       cutoff_user = parse_number("Pair style wetgran", key, value, error);
       if (cutoff_user <= 0.0)
         error->all(FLERR, "Pair style wetgran: 'cutoff' must be > 0, got {}", cutoff_user);
-    } else if (key == "dtcheck") {
+    } else if (key == "dtoverlap") {
       if (value == "no") {
         check_overlap = 0.0;
       } else {
         if (!is_number(value))
-          error->all(FLERR, "Pair style wetgran: 'dtcheck' expects an overlap/d or 'no', got '{}'",
+          error->all(FLERR, "Pair style wetgran: 'dtoverlap' expects an overlap/d or 'no', got '{}'",
                      value);
         check_overlap = parse_number("Pair style wetgran", key, value, error);
         if (check_overlap <= 0.0 || check_overlap >= 1.0)
-          error->all(FLERR, "Pair style wetgran: 'dtcheck' overlap/d must be in (0, 1), got {}",
+          error->all(FLERR, "Pair style wetgran: 'dtoverlap' overlap/d must be in (0, 1), got {}",
                      check_overlap);
       }
     } else {
-      error->all(FLERR, "Pair style wetgran: unknown keyword '{}' (expected cutoff or dtcheck)",
+      error->all(FLERR, "Pair style wetgran: unknown keyword '{}' (expected cutoff or dtoverlap)",
                  key);
     }
     iarg += 2;
@@ -1076,7 +1076,7 @@ void PairWetgran::check_time_step()
     error->all(FLERR,
                "Pair wetgran: time step {} is {:.3g} times the critical step {:.6g} of the "
                "stiffest contact (types {} {}): the run would be unstable; reduce dt or the "
-               "stiffness (check with pair_style wetgran dtcheck)",
+               "stiffness (check with pair_style wetgran dtoverlap)",
                update->dt, ratio, critical, ci, cj);
   if (ratio > DT_WARN_FRACTION && comm->me == 0)
     error->warning(FLERR,
@@ -1302,7 +1302,7 @@ void PairWetgran::read_restart_settings(FILE *fp)
   if (!(cutoff_user >= 0.0) || !(check_overlap >= 0.0 && check_overlap < 1.0) || n < 0 ||
       n > MAX_SIGNATURE)
     error->all(FLERR,
-               "Pair wetgran: restart file: corrupt settings (cutoff {}, dtcheck {}, history "
+               "Pair wetgran: restart file: corrupt settings (cutoff {}, dtoverlap {}, history "
                "layout of {} characters)",
                cutoff_user, check_overlap, n);
   restart_layout.assign(n, ' ');

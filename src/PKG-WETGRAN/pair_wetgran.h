@@ -140,7 +140,7 @@ class PairWetgran : public Pair {
     return capillary_law;
   }
   // Critical time step of the stiffest contact among the grains present (doc: "Time step"),
-  // Hertz stiffness at overlap/d_ij = overlap_fraction (0: the dtcheck value), and the type
+  // Hertz stiffness at overlap/d_ij = overlap_fraction (0: the dtoverlap value), and the type
   // pair it belongs to; the largest double when there are no grains. Collective.
   double critical_time_step(int &itype, int &jtype, double overlap_fraction = 0.0) const;
   // Critical time step of the stiffest contact present now (pairs of the pair's neighbor

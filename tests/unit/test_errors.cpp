@@ -207,14 +207,21 @@ TEST(Errors, BadTimeStepCheck)
 {
   auto msg = error_message([](Sim &s) {
     two_grains(s, D, D, -1e-6, NORMAL);
-    s.cmd("pair_style wetgran dtcheck 2");
+    s.cmd("pair_style wetgran dtoverlap 2");
   });
-  EXPECT_NE(msg.find("'dtcheck' overlap/d must be in (0, 1), got 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'dtoverlap' overlap/d must be in (0, 1), got 2"), std::string::npos) << msg;
   msg = error_message([](Sim &s) {
     two_grains(s, D, D, -1e-6, NORMAL);
-    s.cmd("pair_style wetgran dtcheck often");
+    s.cmd("pair_style wetgran dtoverlap often");
   });
-  EXPECT_NE(msg.find("'dtcheck' expects an overlap/d or 'no', got 'often'"), std::string::npos)
+  EXPECT_NE(msg.find("'dtoverlap' expects an overlap/d or 'no', got 'often'"), std::string::npos)
+      << msg;
+  msg = error_message([](Sim &s) {
+    two_grains(s, D, D, -1e-6, NORMAL);
+    s.cmd("pair_style wetgran dtcheck 1e-5");
+  });
+  EXPECT_NE(msg.find("unknown keyword 'dtcheck' (expected cutoff or dtoverlap)"),
+            std::string::npos)
       << msg;
 }
 

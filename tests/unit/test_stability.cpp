@@ -58,7 +58,7 @@ TEST(Stability, CriticalStepIsTheStabilityLimit)
                      " capillary maugis gamma " + num(gamma) + " theta 0 volume " + num(VM));
       s.cmd("fix nve all nve/sphere");
       s.cmd("timestep " + num(fraction * dtc));
-      s.cmd("pair_style wetgran dtcheck no");
+      s.cmd("pair_style wetgran dtoverlap no");
       s.cmd("pair_coeff * * normal linear kn " + num(kn) + " damping " + num(zeta) +
             " capillary maugis gamma " + num(gamma) + " theta 0 volume " + num(VM));
       s.cmd("compute sc all wetgran/scales");
@@ -97,7 +97,7 @@ double largest_response(const std::string &mechanisms, double kn, double dtc, do
       " capillary maugis gamma " + num(gamma) + " theta 0 volume " + num(VM);
   Sim s;
   two_grains(s, D, D, -rest, coeff);
-  s.cmd("pair_style wetgran dtcheck no");
+  s.cmd("pair_style wetgran dtoverlap no");
   s.cmd("pair_coeff * * " + coeff);
   s.cmd("fix nve all nve/sphere");
   s.cmd("timestep " + num(fraction * dtc));
@@ -162,7 +162,7 @@ TEST(Stability, RotationModeCriticalStepIsTheStabilityLimit)
 
 TEST(Stability, TimeStepAboveTheCriticalStepIsWarnedAboutOrRefused)
 {
-  // Hertz stiffness at overlap/d = 0.01 (the default of dtcheck), damping 0.3, friction:
+  // Hertz stiffness at overlap/d = 0.01 (the default of dtoverlap), damping 0.3, friction:
   // the sliding mode with rolling has the inverse mass 1/m_ij + 2 R^2/I = 3.5/m_ij
   const double zeta = 0.3, etilde = E / (1 - NU * NU);
   const double kn = 0.5 * etilde * std::sqrt(D * 0.01 * D), kt = (2 - 2 * NU) / (2 - NU) * kn;

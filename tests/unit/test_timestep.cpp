@@ -69,7 +69,7 @@ TEST(Timestep, FollowsTheStiffestContact)
   const double d2 = 0.7 * D, overlap = 2e-3 * D;
   Sim s;
   two_grains(s, D, d2, -overlap, COEFF);
-  s.cmd("pair_style wetgran dtcheck 1e-4");
+  s.cmd("pair_style wetgran dtoverlap 1e-4");
   s.cmd("pair_coeff * * " + COEFF);
   s.cmd("timestep 1e-12");
   s.cmd("fix dt all wetgran/timestep 10 fraction 0.3");
@@ -80,7 +80,7 @@ TEST(Timestep, FollowsTheStiffestContact)
   const double dij = 2 * D * d2 / (D + d2);
   EXPECT_NEAR(s.eval("f_dt[3]"), overlap / dij, 1e-9 * overlap / dij);
 
-  // a shallower contact counts as deep as the floor `overlap` (default 1e-4 d_ij)
+  // a shallower contact counts as deep as the floor `dtoverlap` (default 1e-4 d_ij)
   place_second(s, D, d2, -1e-6 * D);
   s.cmd("run 0");
   const double floor_step = 0.3 * critical_step(D, d2, 1e-4 * dij, 0.3);
@@ -89,7 +89,7 @@ TEST(Timestep, FollowsTheStiffestContact)
   // no contact: the lightest grains of the type pair at the floor, with the smallest radius
   place_second(s, D, d2, 0.1 * D);
   s.cmd("unfix dt");
-  s.cmd("fix dt all wetgran/timestep 10 overlap 1e-3");
+  s.cmd("fix dt all wetgran/timestep 10 dtoverlap 1e-3");
   s.cmd("run 0");
   const double none = 0.25 * critical_step(d2, d2, 1e-3 * d2, 0.3);
   EXPECT_NEAR(s.eval("dt"), none, 1e-12 * none);
@@ -109,12 +109,12 @@ TEST(Timestep, TheDeepestOfManyContactsSetsTheStep)
       COEFF + " capillary maugis gamma " + num(GAMMA) + " theta 0 volume " + num(VM);
   Sim s;
   wet_gas(s, "on", wet);
-  s.cmd("pair_style wetgran dtcheck 1e-5");
+  s.cmd("pair_style wetgran dtoverlap 1e-5");
   s.cmd("pair_coeff * * " + wet);
   s.cmd("fix dt all wetgran/timestep 10");
   s.cmd("run 3000");
   s.cmd("unfix dt");
-  s.cmd("fix dt all wetgran/timestep 1 fraction 0.5 overlap 1e-9");
+  s.cmd("fix dt all wetgran/timestep 1 fraction 0.5 dtoverlap 1e-9");
   s.cmd("run 0");
   int contacts = 0;
   const double expected = stiffest_contact_step(s, 0.0, 0.3, contacts);
@@ -186,6 +186,9 @@ TEST(Timestep, BadInputIsRefused)
       {"fix dt all wetgran/timestep 0", "N must be > 0, got 0"},
       {"fix dt all wetgran/timestep 10 fraction 1.5", "'fraction' must be in (0, 1], got 1.5"},
       {"fix dt all wetgran/timestep 10 skin 2", "unknown keyword 'skin'"},
+      {"fix dt all wetgran/timestep 10 dtoverlap 1", "'dtoverlap' must be in (0, 1), got 1"},
+      {"fix dt all wetgran/timestep 10 overlap 1e-4",
+       "unknown keyword 'overlap' (expected fraction, dtoverlap, max)"},
       {"fix dt all wetgran/timestep 10 fraction abc",
        "Fix wetgran/timestep: 'fraction' expects a number, got 'abc'"},
       {"fix dt all wetgran/timestep 1.5", "Fix wetgran/timestep: 'N' expects an integer, got '1.5'"},
