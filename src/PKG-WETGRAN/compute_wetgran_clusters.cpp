@@ -86,6 +86,7 @@ ComputeWetgranClusters::~ComputeWetgranClusters()
 
 void ComputeWetgranClusters::init()
 {
+  init_step = update->ntimestep;
   pair = analysis_pair(lmp, STYLE);
   request_pair_list(lmp, this, pair);
 }
@@ -108,6 +109,7 @@ void ComputeWetgranClusters::evaluate()
   }
   vector_atom = label;
 
+  check_lists_current(lmp, STYLE, id, init_step);
   comm->forward_comm();
   neighbor->build_one(list);
 

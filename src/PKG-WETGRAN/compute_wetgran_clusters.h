@@ -45,6 +45,7 @@ class ComputeWetgranClusters : public Compute {
   };
 
  private:
+  bigint init_step = -1;    // step of the last init() (check_lists_current)
   void evaluate();
 
   class PairWetgran *pair;

@@ -162,6 +162,7 @@ ComputeWetgranContacts::~ComputeWetgranContacts()
 
 void ComputeWetgranContacts::init()
 {
+  init_step = update->ntimestep;
   pair = analysis_pair(lmp, STYLE);
   if (domain->dimension != 3) error->all(FLERR, "Compute {} requires a 3d system", STYLE);
 
@@ -247,6 +248,7 @@ void ComputeWetgranContacts::evaluate()
 
   // ghosts must be current (the box may have changed, e.g. fix deform)
 
+  check_lists_current(lmp, STYLE, id, init_step);
   comm->forward_comm();
   neighbor->build_one(list);
   if (nzh > 0) neighbor->build_one(gap_list);

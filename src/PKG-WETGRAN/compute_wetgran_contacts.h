@@ -55,6 +55,7 @@ class ComputeWetgranContacts : public Compute {
   };
 
  private:
+  bigint init_step = -1;    // step of the last init() (check_lists_current)
   enum class Table { NONE, ZH, PNC, FORCES };
   enum class Scale { F0, MEAN, NONE };
 

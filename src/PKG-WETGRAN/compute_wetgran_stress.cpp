@@ -87,6 +87,7 @@ ComputeWetgranStress::~ComputeWetgranStress()
 
 void ComputeWetgranStress::init()
 {
+  init_step = update->ntimestep;
   pair = analysis_pair(lmp, STYLE);
   if (domain->dimension != 3) error->all(FLERR, "Compute {} requires a 3d system", STYLE);
   request_pair_list(lmp, this, pair);
@@ -106,6 +107,7 @@ void ComputeWetgranStress::init_list(int /*id*/, NeighList *ptr)
 
 void ComputeWetgranStress::evaluate()
 {
+  check_lists_current(lmp, STYLE, id, init_step);
   comm->forward_comm();
   neighbor->build_one(list);
 

@@ -41,6 +41,7 @@ class ComputeWetgranStress : public Compute {
   static constexpr int NCOMP = 6;    // tensor components stored
 
  private:
+  bigint init_step = -1;    // step of the last init() (check_lists_current)
   void evaluate();
 
   class PairWetgran *pair;

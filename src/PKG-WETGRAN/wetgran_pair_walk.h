@@ -21,6 +21,7 @@
 #include "neighbor.h"
 #include "pair_hybrid.h"
 #include "pair_wetgran.h"
+#include "update.h"
 #include "wetgran_mechanisms.h"
 
 #include <cmath>
@@ -108,6 +109,23 @@ namespace Wetgran {
       }
     }
     return req;
+  }
+
+  // The lists of the walk hold the atom indices of the last neighbor build. write_restart
+  // and write_data call init(), then move atoms between ranks and images and rebuild the
+  // ghosts without a neighbor build: until the next run the lists index other atoms (LAMMPS'
+  // own compute contact/atom then miscounts as well). init_step: the step of the compute's
+  // last init(). Refuses a walk between runs on lists built before that init.
+  inline void check_lists_current(LAMMPS *lmp, const char *style, const char *id,
+                                  bigint init_step)
+  {
+    const bigint built = lmp->neighbor->lastcall;
+    if (lmp->update->whichflag == 0 && built < init_step)
+      lmp->error->all(FLERR,
+                      "Compute {} {}: the atoms were exchanged (write_restart, write_data) "
+                      "after the neighbor lists were last built (step {}); use 'run 0' "
+                      "before this compute is evaluated",
+                      style, id, built);
   }
 
   // After a walk, on all ranks: `missing` pairs of this rank had history that pair_forces()

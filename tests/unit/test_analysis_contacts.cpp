@@ -4,9 +4,14 @@
 // bridge that outlives its creation distance, and bad input.
 #include "test_analysis_helpers.h"
 
+#include "domain.h"
+#include "neighbor.h"
+#include "update.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace wetgran_test;
 
@@ -324,6 +329,69 @@ std::string contacts_error(const std::string &args, const std::string &extra = "
 }
 
 }    // namespace
+
+namespace {
+
+// the wet gas of the fixture run until its atoms have moved since the last neighbor build,
+// then written to a restart file (write_restart exchanges the atoms and rebuilds the ghosts
+// without a neighbor build)
+void moved_since_last_build_then_restart(Sim &s, const std::string &file)
+{
+  wet_gas(s);
+  s.cmd("fix dt all wetgran/timestep 10");
+  s.cmd("compute c all wetgran/contacts");
+  s.cmd("run 3000");
+  while (s.lmp->neighbor->lastcall == s.lmp->update->ntimestep) s.cmd("run 7");
+  s.cmd("write_restart " + file);
+}
+
+}    // namespace
+
+TEST(Contacts, AfterWriteRestartTheComputeNeedsARun)
+{
+  const std::string file = ::testing::TempDir() + "wetgran_contacts_after_restart.bin";
+  const std::string dump = ::testing::TempDir() + "wetgran_contacts_after_restart.dump";
+  // before the next run: refused (the lists would index other atoms)
+  const auto msg = error_message([&](Sim &s) {
+    moved_since_last_build_then_restart(s, file);
+    s.cmd("write_dump all custom " + dump + " id c_c[1]");
+  });
+  EXPECT_NE(msg.find("Compute wetgran/contacts c: the atoms were exchanged (write_restart, "
+                     "write_data) after the neighbor lists were last built"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("use 'run 0'"), std::string::npos) << msg;
+
+  // after 'run 0': the contacts of each grain, counted here from positions and radii
+  // (minimum image: the box is more than twice the largest contact distance)
+  Sim s;
+  moved_since_last_build_then_restart(s, file);
+  s.cmd("run 0");
+  const auto counted = per_atom(s, "c", 0);
+  const auto x = s.gather("x", 3), radius = s.gather("radius", 1);
+  const double *prd = s.lmp->domain->prd;
+  const size_t n = radius.size();
+  std::vector<double> expected(n, 0.0);
+  for (size_t a = 0; a < n; a++)
+    for (size_t b = a + 1; b < n; b++) {
+      double rsq = 0.0;
+      for (int k = 0; k < 3; k++) {
+        double d = x[3 * b + k] - x[3 * a + k];
+        d -= prd[k] * std::round(d / prd[k]);
+        rsq += d * d;
+      }
+      if (std::sqrt(rsq) <= radius[a] + radius[b]) {
+        expected[a] += 1.0;
+        expected[b] += 1.0;
+      }
+    }
+  double total = 0.0;
+  for (double c : expected) total += c;
+  ASSERT_GT(total, 20.0);    // the gas has contacts to count
+  EXPECT_EQ(counted, expected);
+  std::remove(file.c_str());
+  std::remove(dump.c_str());
+}
 
 TEST(Contacts, Errors)
 {
