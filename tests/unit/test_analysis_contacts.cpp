@@ -350,11 +350,12 @@ void moved_since_last_build_then_restart(Sim &s, const std::string &file)
 TEST(Contacts, AfterWriteRestartTheComputeNeedsARun)
 {
   const std::string file = ::testing::TempDir() + "wetgran_contacts_after_restart.bin";
-  const std::string dump = ::testing::TempDir() + "wetgran_contacts_after_restart.dump";
-  // before the next run: refused (the lists would index other atoms)
+  // before the next run: refused (the lists would index other atoms); evaluated as an
+  // output would evaluate it (through write_dump LAMMPS' WriteDump::command leaks its
+  // argument list when the dump ends in an error, which the sanitizer run would report)
   const auto msg = error_message([&](Sim &s) {
     moved_since_last_build_then_restart(s, file);
-    s.cmd("write_dump all custom " + dump + " id c_c[1]");
+    per_atom(s, "c", 0);
   });
   EXPECT_NE(msg.find("Compute wetgran/contacts c: the atoms were exchanged (write_restart, "
                      "write_data) after the neighbor lists were last built"),
@@ -390,7 +391,6 @@ TEST(Contacts, AfterWriteRestartTheComputeNeedsARun)
   ASSERT_GT(total, 20.0);    // the gas has contacts to count
   EXPECT_EQ(counted, expected);
   std::remove(file.c_str());
-  std::remove(dump.c_str());
 }
 
 TEST(Contacts, Errors)
