@@ -80,6 +80,7 @@ import shutil
 import signal
 import sys
 import tempfile
+import threading
 import time
 
 TOOLS = os.path.dirname(os.path.abspath(__file__))
@@ -88,6 +89,10 @@ STUDY = os.path.join(SOURCE, "examples", "study")
 sys.path.insert(0, TOOLS)
 
 import wetgran_lammps as wl  # noqa: E402
+
+# matplotlib is not thread-safe: the members of an ensemble (--jobs > 1, one thread each)
+# draw their figures one at a time
+FIGURE_LOCK = threading.Lock()
 
 AGITATION = {1: 0.2041, 2: 0.4082, 3: 1.2247, 4: 4.0825, 5: 12.2474, 6: 40.8248}
 MENISCUS = {1: 1e-2, 2: 5e-3, 3: 1e-3, 4: 5e-4, 5: 2.5e-4, 6: 1.25e-4, 7: 6.25e-5,
@@ -759,7 +764,9 @@ class Study:
         self.copy_prepare_row()
         table = self.write_table()
         if table and not a.no_figures:
-            for png in self.figures(table):
+            with FIGURE_LOCK:
+                pngs = self.figures(table)
+            for png in pngs:
                 self.say(f"figure {png}")
         if table:
             self.say(f"table {table}")
