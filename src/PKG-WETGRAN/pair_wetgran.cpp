@@ -145,7 +145,8 @@ void PairWetgran::settings(int narg, char **arg)
         check_overlap = 0.0;
       } else {
         if (!is_number(value))
-          error->all(FLERR, "Pair style wetgran: 'dtoverlap' expects an overlap/d or 'no', got '{}'",
+          error->all(FLERR,
+                     "Pair style wetgran: 'dtoverlap' expects an overlap/d or 'no', got '{}'",
                      value);
         check_overlap = parse_number("Pair style wetgran", key, value, error);
         if (check_overlap <= 0.0 || check_overlap >= 1.0)

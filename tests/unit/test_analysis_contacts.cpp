@@ -328,10 +328,6 @@ std::string contacts_error(const std::string &args, const std::string &extra = "
   });
 }
 
-}    // namespace
-
-namespace {
-
 // the wet gas of the fixture run until its atoms have moved since the last neighbor build,
 // then written to a restart file (write_restart exchanges the atoms and rebuilds the ghosts
 // without a neighbor build)
