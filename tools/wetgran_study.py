@@ -287,19 +287,21 @@ PRESETS = {
     # still changes (undamped windows of 300000 steps in the aggregation, 100000 in the
     # stages), then background damping to quench the vibrations the contact damping cannot
     # reach (doc/results.md), a cell of the total grain mass, criterion 4 on the total
-    # (translational + rotational) kinetic energy per grain; dt = 0.25 of the critical step of the stiffest contact present
+    # (translational + rotational) kinetic energy per grain; dt = 0.25 of the critical step
+    # of the stiffest contact present; the windows go on while z_c changes by more than
+    # 0.003 per window (one contact in 500 grains, settle.lmp)
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
-               "prep_quench": 300000, "mfac": 1.0, "energy": "total"},
+               "prep_quench": 300000, "quench_dz": 0.003, "mfac": 1.0, "energy": "total"},
     # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
     # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
     "damped": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-               "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
+               "prep_quench": 0, "quench_dz": 0.003, "mfac": 0.03, "energy": "translational"},
     # damped, and E/100 up to P* = 32
     "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
               "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-              "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
+              "prep_quench": 0, "quench_dz": 0.003, "mfac": 0.03, "energy": "translational"},
 }
 DEFAULT_PRESET = "thesis"
 
@@ -466,7 +468,7 @@ class Study:
                 "prep_soft": a.prep_soft,
                 "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
                 "tvisc": a.tvisc, "tspin": a.tspin, "quench": a.quench,
-                "prep_quench": a.prep_quench,
+                "prep_quench": a.prep_quench, "quench_dz": a.quench_dz,
                 "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
@@ -553,6 +555,7 @@ class Study:
         return {"efac": f"{efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
                   "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
                   "energy": a.energy, "quench": str(a.prep_quench),
+                  "quench_dz": f"{a.quench_dz:g}",
                   "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
                   "restart": names["restart"], "row": names["row"], "scales": scales,
                   "dumps": "1" if self.dump_state(None) else "0",
@@ -570,7 +573,8 @@ class Study:
             "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
             "dtauto": str(a.dtauto), "dtoverlap": f"{a.dtoverlap:g}",
             "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
-            "tinertial": f"{a.tinertial:g}", "quench": str(a.quench), "energy": a.energy,
+            "tinertial": f"{a.tinertial:g}", "quench": str(a.quench),
+            "quench_dz": f"{a.quench_dz:g}", "energy": a.energy,
             "imax": f"{a.imax:g}", "row": names["row"], "header": "1", "state": str(n),
             "branch": s["branch"], "dumps": "1" if self.dump_state(s) else "0",
             "grains": names["grains"], "pairs": names["pairs"]}
@@ -985,6 +989,10 @@ def parser():
                     help="--quench of the aggregation's last phase (thesis 300000: a window "
                          "of 100000 steps ended the undamped rearrangement too early in 2 of "
                          "8 specimens, doc/results.md; 0: damped from the start)")
+    ap.add_argument("--quench-dz", type=float,
+                    help="the undamped windows go on while the contact coordination z_c "
+                         "changes by more than this per window (0.003: one contact in 500 "
+                         "grains; per grain, so that the criterion does not depend on N)")
     ap.add_argument("--mfac", type=float,
                     help="cell mass / total grain mass (thesis 1; damped, quick 0.03)")
     ap.add_argument("--energy", choices=("total", "translational"),
@@ -1044,6 +1052,10 @@ def main(argv=None):
                 setattr(args, key, value)
         if args.tspin is None:
             args.tspin = args.tvisc
+        for opt in ("quench", "prep_quench", "quench_dz"):
+            if getattr(args, opt) < 0:
+                raise StudyError(f"--{opt.replace('_', '-')} {getattr(args, opt):g}: must be "
+                                 "0 or more")
         args.var = dict(args.var)
         args.lmp = os.path.abspath(args.lmp)
         seeds = parse_seeds(args.seeds) if args.seeds else None

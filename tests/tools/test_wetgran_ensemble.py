@@ -14,6 +14,7 @@ import csv
 import math
 import os
 import random
+import re
 import subprocess
 import sys
 import tempfile
@@ -310,7 +311,6 @@ class Protocol(unittest.TestCase):
         # a specimen of the thesis' protocol, loaded by a stage with no background damping
         # at all (--tvisc 0): the stage reaches the four criteria (total kinetic energy
         # per grain) on the contact damping alone; the cell mass is the grain mass
-        import re
         with tempfile.TemporaryDirectory() as tmp:
             first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "undamped")
             done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
@@ -333,6 +333,49 @@ class Protocol(unittest.TestCase):
             mass = float(re.search(r"wetgran/cell iso v_ptarget mass ([0-9][0-9.eE+-]*)", stage).group(1))
             grains = 2460 * float(prep[0]["Phi"]) * float(prep[0]["vol"])
             self.assertAlmostEqual(mass / grains, 1.0, places=5)
+
+    def test_undamped_windows_follow_the_change_of_z_c(self):
+        # the aggregation's undamped windows (settle.lmp) go on while z_c changes by more
+        # than --quench-dz per window and stop at the first window that changes it less;
+        # read from the SETTLE lines (z_c at the start and end of each window) of the
+        # preparation log. An agitated 32-grain aggregate in short windows still
+        # rearranges: with a threshold below one contact (1/16 of z_c here) the windows
+        # go on while any contact changes; with a larger one the run is the same up to
+        # the first window that changes z_c by less, and the damping starts after it
+        def windows(tmp, dz):
+            out = os.path.join(tmp, f"dz{dz:g}")
+            done = run_driver(["F30V6Vm3", "--seed", "1", "--out", out, "--stop-after", "1",
+                               "--prep-quench", "2000", "--quench-dz", f"{dz:g}"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            log = open(os.path.join(out, "stages", "000.log")).read()
+            found = [(float(a), float(b), int(n)) for a, b, n in re.findall(
+                r"^SETTLE window: z_c (\S+) -> (\S+) at (\d+) steps", log, re.M)]
+            self.assertEqual([n for _, _, n in found], [2000 * (k + 1) for k in range(len(found))])
+            for (a, b, _), (c, _, _) in zip(found, found[1:]):
+                self.assertGreater(abs(b - a), dz)    # this window continued ...
+                self.assertEqual(b, c)                # ... into the next
+            a, b, _ = found[-1]
+            if abs(b - a) > dz:    # then the last window ended because the criterion held
+                prep = next(csv.DictReader(open(os.path.join(out, "prepare.csv"))))
+                self.assertEqual(prep["equilibrium"], "1")
+            return found
+
+        with tempfile.TemporaryDirectory() as tmp:
+            fine = windows(tmp, 0.001)
+            changes = [abs(b - a) for a, b, _ in fine]
+            self.assertGreaterEqual(len(fine), 3)
+            for c in changes[:-1]:
+                self.assertAlmostEqual(c * 16, round(c * 16), places=4)
+                self.assertGreaterEqual(round(c * 16), 1)
+            # half a contact above the smallest change of a later window that continued:
+            # the run of that threshold is the fine run's up to the first window that
+            # changed z_c by no more than it
+            mid = min(changes[1:-1]) + 1.0 / 32
+            stop = next(k for k, c in enumerate(changes) if c <= mid)
+            self.assertGreaterEqual(stop, 1)
+            self.assertEqual(windows(tmp, mid), fine[:stop + 1])
+            self.assertEqual(windows(tmp, 10.0), fine[:1])
+
 
 if __name__ == "__main__":
     unittest.main()
