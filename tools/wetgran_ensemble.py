@@ -3,7 +3,7 @@
 comparison of two ensembles (the unit in which every protocol effect is stated).
 
     wetgran_ensemble.py aggregate DIR [--fit lo,hi] [--no-figures]
-    wetgran_ensemble.py compare DIR_A DIR_B [--out DIR] [--label-a A --label-b B]
+    wetgran_ensemble.py compare A B [--out DIR] [--label-a A --label-b B]
 
 An ensemble folder (made by ``wetgran_study.py SAMPLE --seeds 1-8``) holds one study folder
 per specimen, ``seed<k>/`` with its ``states.csv``. Members run the same program, so their
@@ -40,7 +40,10 @@ of e, z_c and z_d with its standard error, the number of states whose difference
 one and two standard errors, and the ratio of the steps; ``compare-e.png``: both
 ensembles' mean e against log P* with bands of one standard error. The pairing is a variance
 reduction only: for independent specimens it gives the standard error of the difference of
-the means.
+the means. A or B may instead be a stored ``ensemble.csv`` (an earlier aggregation whose
+member folders are not at hand, e.g. one of ``doc/results/``): the comparison is then not
+paired, per state the difference of the means and sqrt(se_A^2 + se_B^2), each side over its
+own specimens in equilibrium.
 """
 
 import argparse
@@ -314,6 +317,50 @@ def compare_states(runs_a, runs_b, quantities=MAIN + ("steps",)):
     return out, seeds
 
 
+def stored_table(path, quantities=QUANTITIES):
+    """The rows of a stored ensemble.csv (an earlier aggregation, e.g. one of doc/results/),
+    with numbers for numbers: the form aggregate_states() returns."""
+    if not os.path.isfile(path):
+        raise EnsembleError(f"{path}: no such ensemble folder or ensemble table")
+    rows = read_rows(path)
+    need = set(KEYS) | {"n", "n_eq"} | {f"{q}_{s}" for q in MAIN for s in ("mean", "se")}
+    missing = sorted(need - set(rows[0] if rows else ()))
+    if missing:
+        raise EnsembleError(f"{path}: not an ensemble table (no column {', '.join(missing)})")
+    out = []
+    for r in rows:
+        row = {"state": int(float(r["state"])), "branch": r["branch"],
+               "P_star": float(r["P_star"]), "n": int(r["n"]), "n_eq": int(r["n_eq"])}
+        for q in quantities:
+            for stat in ("mean", "sd", "se"):
+                row[f"{q}_{stat}"] = number(r, f"{q}_{stat}")
+        out.append(row)
+    return out
+
+
+def compare_means(rows_a, rows_b, quantities=MAIN + ("steps",)):
+    """Per state present in both ensemble tables: the difference of the means B - A and its
+    standard error sqrt(se_A^2 + se_B^2) (independent specimens; None where a side has fewer
+    than two specimens in equilibrium)."""
+    out = []
+    for k, (a, b) in enumerate(zip(rows_a, rows_b)):
+        key_a, key_b = (a["state"], a["branch"], a["P_star"]), (b["state"], b["branch"],
+                                                                  b["P_star"])
+        if key_a[:2] != key_b[:2] or not math.isclose(key_a[2], key_b[2], rel_tol=1e-9):
+            raise EnsembleError(f"state {k + 1}: A has {key_a}, B has {key_b} "
+                                "(not the same program)")
+        row = {"state": key_a[0], "branch": key_a[1], "P_star": key_a[2],
+               "n_a": a["n_eq"], "n_b": b["n_eq"]}
+        for q in quantities:
+            ma, mb = a.get(f"{q}_mean"), b.get(f"{q}_mean")
+            sa, sb = a.get(f"{q}_se"), b.get(f"{q}_se")
+            row[f"d_{q}_mean"] = mb - ma if ma is not None and mb is not None else None
+            row[f"d_{q}_se"] = (math.hypot(sa, sb) if row[f"d_{q}_mean"] is not None
+                                and sa is not None and sb is not None else None)
+        out.append(row)
+    return out
+
+
 def cycle_range(row):
     """Regime I (loading P* <= 0.01), collapse (loading 0.01 < P* <= 3.2), rest."""
     p, loading = float(row["P_star"]), row["branch"] == "loading"
@@ -324,12 +371,25 @@ def cycle_range(row):
     return "rest"
 
 
+def compare_folder(b, out=None):
+    """Where compare() writes: out, else B (a folder) or the folder of B (a table)."""
+    return out or (b if os.path.isdir(b) else os.path.dirname(b) or ".")
+
+
 def compare(folder_a, folder_b, out=None, label_a="A", label_b="B", figures=True):
     """compare.csv, compare.md and compare-e.png of B against A; returns (rows, summary
     dict per range)."""
-    runs_a, runs_b = members(folder_a), members(folder_b)
-    rows, seeds = compare_states(runs_a, runs_b)
-    out = out or folder_b
+    paired = os.path.isdir(folder_a) and os.path.isdir(folder_b)
+    if paired:
+        runs_a, runs_b = members(folder_a), members(folder_b)
+        rows, seeds = compare_states(runs_a, runs_b)
+        table_a = aggregate_states({s: runs_a[s] for s in seeds})
+        table_b = aggregate_states({s: runs_b[s] for s in seeds})
+    else:
+        table_a, table_b = (aggregate_states(members(f)) if os.path.isdir(f) else stored_table(f)
+                            for f in (folder_a, folder_b))
+        rows = compare_means(table_a, table_b)
+    out = compare_folder(folder_b, out)
     os.makedirs(out, exist_ok=True)
     write_table(os.path.join(out, "compare.csv"), rows)
     summary = {}
@@ -346,14 +406,29 @@ def compare(folder_a, folder_b, out=None, label_a="A", label_b="B", figures=True
             if se:
                 s[f"{q}_1se"] = s.get(f"{q}_1se", 0) + (abs(m) > se)
                 s[f"{q}_2se"] = s.get(f"{q}_2se", 0) + (abs(m) > 2 * se)
-    steps_a = [statistics.fsum(number(r, "steps") or 0 for r in runs_a[s]) for s in seeds]
-    steps_b = [statistics.fsum(number(r, "steps") or 0 for r in runs_b[s]) for s in seeds]
-    ratio = statistics.fsum(steps_b) / statistics.fsum(steps_a) if sum(steps_a) else None
+    if paired:
+        steps_a = statistics.fsum(statistics.fsum(number(r, "steps") or 0 for r in runs_a[s])
+                                  for s in seeds)
+        steps_b = statistics.fsum(statistics.fsum(number(r, "steps") or 0 for r in runs_b[s])
+                                  for s in seeds)
+        how = (f"Paired by seed ({len(seeds)} specimens: {', '.join(map(str, seeds))}); per "
+               "state the mean over the pairs of B - A ± its standard error")
+        what = "sum over the common specimens"
+    else:
+        both = [(a, b) for a, b in zip(table_a, table_b)
+                if a.get("steps_mean") is not None and b.get("steps_mean") is not None]
+        steps_a = statistics.fsum(a["steps_mean"] for a, _ in both)
+        steps_b = statistics.fsum(b["steps_mean"] for _, b in both)
+        how = ("Not paired (a stored ensemble table): per state the difference of the means "
+               "B - A ± sqrt(se_A^2 + se_B^2), A of "
+               f"{max((a['n_eq'] for a in table_a), default=0)} and B of "
+               f"{max((b['n_eq'] for b in table_b), default=0)} specimens")
+        what = "mean steps per state, summed over the states"
+    ratio = steps_b / steps_a if steps_a else None
     lines = [f"# {label_b} against {label_a}", "",
              f"A = {folder_a}", f"B = {folder_b}", "",
-             f"Paired by seed ({len(seeds)} specimens: {', '.join(map(str, seeds))}); per state "
-             "the mean over the pairs of B - A ± its standard error; per range the largest "
-             "|mean difference| and the count of states beyond one and two standard errors.",
+             how + "; per range the largest |mean difference| and the count of states beyond "
+             "one and two standard errors.",
              "", "| range | states | " + " | ".join(
                  f"{q}: largest mean diff | >1 se | >2 se" for q in MAIN) + " |",
              "|---|--:|" + "--:|--:|--:|" * len(MAIN)]
@@ -367,13 +442,11 @@ def compare(folder_a, folder_b, out=None, label_a="A", label_b="B", figures=True
             cells += [_pm(m, se), str(s.get(f"{q}_1se", 0)), str(s.get(f"{q}_2se", 0))]
         lines.append(f"| {key} | {s['states']} | " + " | ".join(cells) + " |")
     if ratio is not None:
-        lines += ["", f"steps B / A (sum over the common specimens): {ratio:.3f}"]
+        lines += ["", f"steps B / A ({what}): {ratio:.3f}"]
     with open(os.path.join(out, "compare.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     if figures:
-        plot_compare({label_a: aggregate_states({s: runs_a[s] for s in seeds}),
-                      label_b: aggregate_states({s: runs_b[s] for s in seeds})},
-                     os.path.join(out, "compare-e.png"))
+        plot_compare({label_a: table_a, label_b: table_b}, os.path.join(out, "compare-e.png"))
     return rows, summary
 
 
@@ -484,10 +557,11 @@ def main(argv=None):
     a.add_argument("folder")
     a.add_argument("--fit", type=_fit, default=LAMBDA_RANGE, help="lambda range lo,hi")
     a.add_argument("--no-figures", action="store_true")
-    c = sub.add_parser("compare", help="B against A, paired by seed")
-    c.add_argument("a")
-    c.add_argument("b")
-    c.add_argument("--out", help="folder of compare.csv/md (default B)")
+    c = sub.add_parser("compare", help="B against A, paired by seed (folders) or not (a "
+                                       "stored ensemble.csv)")
+    c.add_argument("a", help="ensemble folder, or a stored ensemble.csv")
+    c.add_argument("b", help="ensemble folder, or a stored ensemble.csv")
+    c.add_argument("--out", help="folder of compare.csv/md (default B, or B's folder)")
     c.add_argument("--label-a", default="A")
     c.add_argument("--label-b", default="B")
     args = ap.parse_args(argv)
@@ -497,7 +571,7 @@ def main(argv=None):
             print(open(os.path.join(args.folder, "summary.md")).read())
         else:
             compare(args.a, args.b, args.out, args.label_a, args.label_b)
-            print(open(os.path.join(args.out or args.b, "compare.md")).read())
+            print(open(os.path.join(compare_folder(args.b, args.out), "compare.md")).read())
     except EnsembleError as err:
         print(f"wetgran_ensemble.py: {err}", file=sys.stderr)
         return 2

@@ -186,6 +186,50 @@ class Compare(unittest.TestCase):
             steps_b = sum(r["steps"] for s in (2, 3, 4) for r in db[s])
             self.assertIn(f"{steps_b / steps_a:.3f}", md)
 
+    def test_against_a_stored_table(self):
+        # A is the ensemble.csv of an earlier aggregation (its members gone), B a folder: the
+        # difference of the means per state, standard error sqrt(se_A^2 + se_B^2), each side
+        # over its own members in equilibrium (computed here from the synthetic states)
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b, out = (os.path.join(tmp, x) for x in ("a", "b", "out"))
+            da = synthetic(a, [1, 2, 3, 4, 5], rng=random.Random(3), noneq={(2, 4)})
+            db = synthetic(b, [1, 2, 3], offset=-0.03, rng=random.Random(4))
+            we.aggregate(a, figures=False)
+            stored = os.path.join(tmp, "stored-ensemble.csv")
+            os.rename(os.path.join(a, "ensemble.csv"), stored)
+            rows, summary = we.compare(stored, b, out=out, label_a="stored", label_b="new")
+            table = list(csv.DictReader(open(os.path.join(out, "compare.csv"))))
+            self.assertEqual(len(table), len(PROGRAM))
+            for k, r in enumerate(table):
+                sa = [s for s in da if (s, k + 1) != (2, 4)]
+                self.assertEqual((int(r["n_a"]), int(r["n_b"])), (len(sa), 3))
+                for q in ("e", "z_c", "z_d", "steps"):
+                    xa = np.array([da[s][k][q] for s in sa], dtype=float)
+                    xb = np.array([db[s][k][q] for s in db], dtype=float)
+                    se = math.sqrt(xa.var(ddof=1) / len(xa) + xb.var(ddof=1) / len(xb))
+                    self.assertAlmostEqual(float(r[f"d_{q}_mean"]), xb.mean() - xa.mean(),
+                                           places=8)
+                    self.assertAlmostEqual(float(r[f"d_{q}_se"]), se, places=8)
+            md = open(os.path.join(out, "compare.md")).read()
+            self.assertIn("Not paired", md)
+            steps_a = sum(np.mean([da[s][k]["steps"] for s in da if (s, k + 1) != (2, 4)])
+                          for k in range(len(PROGRAM)))
+            steps_b = sum(np.mean([db[s][k]["steps"] for s in db]) for k in range(len(PROGRAM)))
+            self.assertIn(f"{steps_b / steps_a:.3f}", md)
+            self.assertGreater(os.path.getsize(os.path.join(out, "compare-e.png")), 10000)
+            # the command line, B's folder by default; a file that is no ensemble table
+            cli = subprocess.run([sys.executable, os.path.join(TOOLS, "wetgran_ensemble.py"),
+                                  "compare", stored, b], capture_output=True, text=True)
+            self.assertEqual(cli.returncode, 0, cli.stderr)
+            self.assertTrue(os.path.exists(os.path.join(b, "compare.csv")))
+            bad = os.path.join(tmp, "states.csv")
+            with open(bad, "w") as f:
+                f.write("state,branch,P_star,e\n1,loading,0.001,2.3\n")
+            with self.assertRaisesRegex(we.EnsembleError, "not an ensemble table"):
+                we.compare(bad, b, out=out)
+            with self.assertRaisesRegex(we.EnsembleError, "no such ensemble folder or"):
+                we.compare(os.path.join(tmp, "missing.csv"), b, out=out)
+
     def test_no_common_seed(self):
         with tempfile.TemporaryDirectory() as tmp:
             a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
