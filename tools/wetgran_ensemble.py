@@ -469,10 +469,11 @@ def plot_compare(ensembles, path):
             color = line.get_color()
             ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
                             color=color, alpha=0.3, lw=0)
-    n = max((r["n_eq"] for rows in ensembles.values() for r in rows), default=0)
     ax.set_xlabel("P*")
     ax.set_ylabel("e")
-    ax.set_title(f"mean of {n} specimens each, ±1 se (dashed: unloading)", fontsize=9)
+    counts = ", ".join(f"{max((r['n_eq'] for r in rows), default=0)}"
+                       for rows in ensembles.values())
+    ax.set_title(f"means of {counts} specimens, ±1 se (dashed: unloading)", fontsize=9)
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=110)
