@@ -288,20 +288,19 @@ PRESETS = {
     # stages), then background damping to quench the vibrations the contact damping cannot
     # reach (doc/results.md), a cell of the total grain mass, criterion 4 on the total
     # (translational + rotational) kinetic energy per grain; dt = 0.25 of the critical step
-    # of the stiffest contact present; the windows go on while z_c changes by more than
-    # 0.003 per window (one contact in 500 grains, settle.lmp)
+    # of the stiffest contact present
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
-               "prep_quench": 300000, "quench_dz": 0.003, "mfac": 1.0, "energy": "total"},
+               "prep_quench": 300000, "mfac": 1.0, "energy": "total"},
     # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
     # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
     "damped": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
                "dtoverlap": 1e-5, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-               "prep_quench": 0, "quench_dz": 0.003, "mfac": 0.03, "energy": "translational"},
+               "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
     # damped, and E/100 up to P* = 32
     "quick": {"soft": 0.01, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
               "dtoverlap": 1e-4, "prep_soft": 0.01, "tvisc": 1e-3, "quench": 0,
-              "prep_quench": 0, "quench_dz": 0.003, "mfac": 0.03, "energy": "translational"},
+              "prep_quench": 0, "mfac": 0.03, "energy": "translational"},
 }
 DEFAULT_PRESET = "thesis"
 
@@ -989,10 +988,11 @@ def parser():
                     help="--quench of the aggregation's last phase (thesis 300000: a window "
                          "of 100000 steps ended the undamped rearrangement too early in 2 of "
                          "8 specimens, doc/results.md; 0: damped from the start)")
-    ap.add_argument("--quench-dz", type=float,
-                    help="the undamped windows go on while the contact coordination z_c "
-                         "changes by more than this per window (0.003: one contact in 500 "
-                         "grains; per grain, so that the criterion does not depend on N)")
+    ap.add_argument("--quench-dz", type=float, default=0.003,
+                    help="the undamped windows (--quench, --prep-quench) go on while the "
+                         "contact coordination z_c changes by more than this per window "
+                         "(0.003: one contact in 500 grains; per grain, so that the "
+                         "criterion does not depend on N)")
     ap.add_argument("--mfac", type=float,
                     help="cell mass / total grain mass (thesis 1; damped, quick 0.03)")
     ap.add_argument("--energy", choices=("total", "translational"),
