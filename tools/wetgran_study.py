@@ -466,8 +466,8 @@ class Study:
                 "dry_at": a.dry_at, "soft": a.soft, "pswitch": a.pswitch, "kappa": a.kappa,
                 "prep_soft": a.prep_soft,
                 "dtfrac": a.dtfrac, "dtauto": a.dtauto, "dtoverlap": a.dtoverlap,
-                "tvisc": a.tvisc, "tspin": a.tspin, "quench": a.quench,
-                "prep_quench": a.prep_quench, "quench_dz": a.quench_dz,
+                "tvisc": a.tvisc, "tspin": a.tspin, "cundall": a.cundall, "quench": a.quench,
+                "prep_quench": a.prep_quench, "quench_dz": a.quench_dz, "pramp": a.pramp,
                 "mfac": a.mfac, "energy": a.energy, "max_steps": a.max_steps,
                 "prep_max_steps": a.prep_max_steps, "check": a.check, "seed": a.seed,
                 "tinertial": a.tinertial, "imax": a.imax, "dumps": a.dumps,
@@ -553,6 +553,7 @@ class Study:
         a = self.args
         return {"efac": f"{efac[0]:g}", "dtfrac": f"{a.dtfrac:g}",
                   "tvisc": f"{a.tvisc:g}", "tspin": f"{a.tspin:g}", "check": str(a.check),
+                  "cundall": f"{a.cundall:g}",
                   "energy": a.energy, "quench": str(a.prep_quench),
                   "quench_dz": f"{a.quench_dz:g}",
                   "mixmax": str(a.prep_max_steps), "aggmax": str(a.prep_max_steps),
@@ -567,6 +568,8 @@ class Study:
         return {
             "in": self.path(n - 1, "restart"), "out": names["restart"],
             "pstar": f"{s['P_star']:.10g}", "mode": "oedo" if self.sample.oedo else "iso",
+            "pstar_prev": f"{self.program[n - 2]['P_star'] if n > 1 else 0:.10g}",
+            "pramp": str(a.pramp), "cundall": f"{a.cundall:g}",
             "efac": f"{efac[n]:g}", "efac_prev": f"{efac[n - 1]:g}",
             "dry": str(s["dry"]), "F0": sc["F0"], "punit": sc["P_unit"],
             "maxsteps": str(a.max_steps), "dtfrac": f"{a.dtfrac:g}", "mfac": f"{a.mfac:g}",
@@ -979,6 +982,14 @@ def parser():
     ap.add_argument("--tspin", type=float,
                     help="background damping time (s) of the spins (fix viscous/sphere; "
                          "default: that of --tvisc's preset value or --tvisc; 0: none)")
+    ap.add_argument("--cundall", type=float, default=0.0,
+                    help="Cundall's local damping (fix damping/cundall) with this coefficient "
+                         "in place of fix viscous and viscous/sphere wherever the background "
+                         "damping acts (0, the default: viscous, --tvisc)")
+    ap.add_argument("--pramp", type=int, default=0,
+                    help="each stage's stress ramped geometrically from the previous P* over "
+                         "this many steps, equilibrium not checked before its end (0, the "
+                         "default: a step)")
     ap.add_argument("--quench", type=int,
                     help="steps of the undamped windows (thesis 100000): the aggregation and "
                          "each stage run undamped while the contact network still changes, "
@@ -1052,10 +1063,13 @@ def main(argv=None):
                 setattr(args, key, value)
         if args.tspin is None:
             args.tspin = args.tvisc
-        for opt in ("quench", "prep_quench", "quench_dz"):
+        for opt in ("quench", "prep_quench", "quench_dz", "cundall", "pramp"):
             if getattr(args, opt) < 0:
                 raise StudyError(f"--{opt.replace('_', '-')} {getattr(args, opt):g}: must be "
                                  "0 or more")
+        if args.cundall >= 1:
+            raise StudyError(f"--cundall {args.cundall:g}: must be below 1 (the fraction of "
+                             "each force component that the local damping removes)")
         args.var = dict(args.var)
         args.lmp = os.path.abspath(args.lmp)
         seeds = parse_seeds(args.seeds) if args.seeds else None

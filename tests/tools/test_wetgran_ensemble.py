@@ -316,6 +316,30 @@ class EnsembleRun(unittest.TestCase):
 
 
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+def read_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def thermo_column(log, column):
+    """[(step, value)] of a thermo column in every thermo block of a LAMMPS log"""
+    out, index = [], None
+    with open(log) as f:
+        lines = f.readlines()
+    for line in lines:
+        words = line.split()
+        if words[:1] == ["Step"]:
+            index = words.index(column) if column in words else None
+            continue
+        if index is None:
+            continue
+        try:
+            out.append((int(words[0]), float(words[index])))
+        except (ValueError, IndexError):
+            index = None
+    return out
+
+
 class Protocol(unittest.TestCase):
     def coefficients(self, out):
         """The pair_coeff lines LAMMPS executed in the preparation and in stage 1 (after
@@ -377,6 +401,62 @@ class Protocol(unittest.TestCase):
             mass = float(re.search(r"wetgran/cell iso v_ptarget mass ([0-9][0-9.eE+-]*)", stage).group(1))
             grains = 2460 * float(prep[0]["Phi"]) * float(prep[0]["vol"])
             self.assertAlmostEqual(mass / grains, 1.0, places=5)
+
+    def test_stress_ramp(self):
+        # --pramp: from the first step of a stage the cell's target stress is P_unit p_prev
+        # (p / p_prev)^(min(1, (step - s0) / pramp)) (p_prev the previous stage's P*), read
+        # from the thermo column v_ptarget of the stage log; equilibrium is not accepted
+        # before the ramp's end; stage 1 (no previous stage) has no ramp
+        ramp = 3000
+        with tempfile.TemporaryDirectory() as tmp:
+            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "ramp")
+            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--pramp",
+                               str(ramp), "--var", "thermo=500", "--stop-after", "3"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            punit = float(read_rows(os.path.join(out, "scales.csv"))[0]["P_unit"])
+            rows = read_rows(os.path.join(out, "states.csv"))
+            p1, p2 = (float(r["P_star"]) for r in rows[:2])
+            self.assertEqual(p1, 1.0)
+            for n, p_prev, p in ((1, p1, p1), (2, p1, p2)):
+                table = thermo_column(os.path.join(out, "stages", f"{n:03d}.log"),
+                                      "v_ptarget")
+                s0 = table[0][0]
+                self.assertGreater(len([1 for step, _ in table if step <= s0 + ramp]), 5)
+                for step, value in table:
+                    f = min(1.0, (step - s0) / ramp)
+                    self.assertAlmostEqual(value / (punit * p_prev * (p / p_prev) ** f), 1.0,
+                                           places=5, msg=f"stage {n} step {step}")
+            self.assertGreaterEqual(int(rows[1]["steps"]), ramp)
+            for r in rows:
+                self.assertEqual(r["equilibrium"], "1")
+                self.assertAlmostEqual(float(r["P_kPa"]) * 1e3 / (punit * float(r["P_star"])),
+                                       1.0, places=3)
+
+    def test_cundall_damping(self):
+        # --cundall G: the damped runs of settle.lmp use fix damping/cundall G (each force
+        # and torque component reduced by G of its magnitude against the motion) in place
+        # of fix viscous and viscous/sphere; the state is accepted on the interaction forces
+        # alone (the verification without the damping)
+        with tempfile.TemporaryDirectory() as tmp:
+            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "cundall")
+            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--cundall",
+                               "0.5", "--quench", "0", "--stop-after", "3"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            for n in (1, 2):
+                with open(os.path.join(out, "stages", f"{n:03d}.log")) as f:
+                    log = f.read()
+                damped = re.findall(r"^SETTLE damped \((.*)\) at (\d+) steps", log, re.M)
+                self.assertTrue(damped, f"stage {n}")
+                self.assertEqual(damped[0], ("fix damping/cundall 0.5", "0"))
+                self.assertEqual({how for how, _ in damped}, {"fix damping/cundall 0.5"})
+            for r in read_rows(os.path.join(out, "states.csv")):
+                self.assertEqual(r["equilibrium"], "1")
+                for q in ("eq_force", "eq_moment", "eq_stress", "eq_kinetic"):
+                    self.assertLess(float(r[q]), 1.0)
 
     def test_undamped_windows_follow_the_change_of_z_c(self):
         # the aggregation's undamped windows (settle.lmp) go on while z_c changes by more

@@ -100,11 +100,15 @@ class Names(unittest.TestCase):
                               capture_output=True, text=True)
         self.assertEqual(done.returncode, 2)
         self.assertIn("4 n^3", done.stderr)
-        for opt in ("--quench", "--prep-quench", "--quench-dz"):
+        for opt in ("--quench", "--prep-quench", "--quench-dz", "--cundall", "--pramp"):
             done = subprocess.run([sys.executable, DRIVER, "F30V1Vm3", opt, "-1", "--out",
                                    os.devnull], capture_output=True, text=True)
             self.assertEqual(done.returncode, 2, opt)
             self.assertIn(f"{opt} -1: must be 0 or more", done.stderr)
+        done = subprocess.run([sys.executable, DRIVER, "F30V1Vm3", "--cundall", "1", "--out",
+                               os.devnull], capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn("--cundall 1: must be below 1", done.stderr)
         done = subprocess.run([sys.executable, DRIVER, "--list"], capture_output=True,
                               text=True)
         self.assertEqual(done.stdout.split(), ws.series())
