@@ -23,6 +23,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -42,12 +43,19 @@ CONFIGS = {
                     "z_c changes by more than 0.003 per window, then fix viscous and "
                     "viscous/sphere (damping time 1e-3 s); the stress a step"),
     "quench_20k": (["--quench", "20000"], "undamped windows of 20000 steps (100000)"),
+    "quench_5k": (["--quench", "5000"], "undamped windows of 5000 steps"),
+    "quench_0": (["--quench", "0"], "no undamped windows: the viscous damping from the start of "
+                                    "every stage (as --preset damped)"),
     "cundall": (["--cundall", "0.7"],
                 "Cundall's local damping 0.7 (fix damping/cundall) in place of the viscous "
                 "quench, after the same undamped windows"),
-    "pramp": (["--pramp", "20000"],
-              "the stress ramped geometrically from the previous P* over 20000 steps"),
-    "cundall_pramp": (["--cundall", "0.7", "--pramp", "20000"], "cundall and pramp"),
+    "pramp": (["--pramp", "10000"],
+              "the stress ramped geometrically from the previous P* over 10000 steps"),
+    "quench_20k_pramp": (["--quench", "20000", "--pramp", "10000"], "quench_20k and pramp"),
+    "quench_5k_pramp": (["--quench", "5000", "--pramp", "10000"], "quench_5k and pramp"),
+    "dt_0.5": (["--dtfrac", "0.5"], "a time step of 0.5 of the critical step (0.25)"),
+    "null": (["--dtfrac", "0.24"], "the default with a time step 4 % smaller: a setting "
+                                   "without a physical effect (null test of the comparison)"),
 }
 RANGES = ("I", "collapse", "rest")
 
@@ -75,6 +83,25 @@ def stage_cost(rows):
             sum(float(r.get("wall_s") or 0) for r in cycle))
 
 
+DAMPED_RE = re.compile(r"^SETTLE damped \(.*\) at (\d+) steps", re.M)
+
+
+def phases(member, rows):
+    """(undamped steps, damped runs) of a member's stages, from the SETTLE lines of the stage
+    logs (settle.lmp): the undamped steps of a stage are those before its first damped run
+    (all of them when none)"""
+    undamped = runs = 0
+    for r in rows:
+        n = int(float(r["state"]))
+        if float(r["P_star"]) <= 0:
+            continue
+        with open(os.path.join(member, "stages", f"{n:03d}.log")) as f:
+            damped = DAMPED_RE.findall(f.read())
+        undamped += int(damped[0]) if damped else int(float(r["steps"]))
+        runs += len(damped)
+    return undamped, runs
+
+
 def summary(args, name, reference_runs, n_states):
     """one row of levers.csv: the lever's cost and its bias against the reference"""
     folder = os.path.join(args.out, name)
@@ -88,10 +115,15 @@ def summary(args, name, reference_runs, n_states):
     st_m, _, st_se = we.mean_sd_se([steps[s][0] for s in seeds])
     wall_m, _, wall_se = we.mean_sd_se([steps[s][1] for s in seeds])
     ratio_m, _, ratio_se = we.mean_sd_se([steps[s][0] / ref[s][0] for s in seeds])
+    split = {s: phases(os.path.join(folder, f"seed{s}"), complete[s]) for s in seeds}
+    und_m, _, und_se = we.mean_sd_se([split[s][0] / steps[s][0] for s in seeds])
+    runs_m, _, runs_se = we.mean_sd_se([float(split[s][1]) for s in seeds])
     row = {"name": name, "what": CONFIGS[name][1], "options": " ".join(CONFIGS[name][0]),
            "specimens": len(seeds), "steps_mean": st_m, "steps_se": st_se,
            "wall_mean": wall_m, "wall_se": wall_se, "ratio_mean": ratio_m,
            "ratio_se": ratio_se,
+           "undamped_mean": und_m, "undamped_se": und_se, "damped_runs_mean": runs_m,
+           "damped_runs_se": runs_se,
            "not_in_equilibrium": sum(not we.in_equilibrium(r) for s in seeds
                                      for r in complete[s])}
     if name == REFERENCE:
@@ -103,7 +135,17 @@ def summary(args, name, reference_runs, n_states):
     for key in RANGES:
         m, se = ranges.get(key, {}).get("e", (None, None))
         row[f"de_{key}"], row[f"de_{key}_se"] = m, se
-    scored = [r for r in rows if r["d_e_mean"] is not None and r["d_e_se"]]
+    # the dense branch (after the collapse) keeps the e its collapse ended with: its states
+    # are one observation, given by the last loading state and the last state
+    loading = [r for r in rows if r["branch"] == "loading"]
+    for key, r in (("top", loading[-1] if loading else None), ("end", rows[-1])):
+        row[f"de_{key}"] = r["d_e_mean"] if r else None
+        row[f"de_{key}_se"] = r["d_e_se"] if r else None
+        row[f"dzc_{key}"] = r["d_z_c_mean"] if r else None
+        row[f"dzc_{key}_se"] = r["d_z_c_se"] if r else None
+    row["P_top"] = loading[-1]["P_star"] if loading else None
+    scored = [r for r in rows if r["d_e_mean"] is not None and r["d_e_se"]
+              and we.cycle_range(r) != "rest"]
     row["e_2se"] = sum(abs(r["d_e_mean"]) > 2 * r["d_e_se"] for r in scored)
     row["e_1se"] = sum(abs(r["d_e_mean"]) > r["d_e_se"] for r in scored)
     row["scored"] = len(scored)
@@ -137,8 +179,11 @@ def table(args):
         if row:
             results.append(row)
     fields = ["name", "specimens", "steps_mean", "steps_se", "ratio_mean", "ratio_se",
+              "undamped_mean", "undamped_se", "damped_runs_mean", "damped_runs_se",
               "wall_mean", "wall_se", "not_in_equilibrium", "de_I", "de_I_se", "de_collapse",
-              "de_collapse_se", "de_rest", "de_rest_se", "de_max", "de_max_se", "de_max_P",
+              "de_collapse_se", "de_rest", "de_rest_se", "de_top", "de_top_se", "de_end",
+              "de_end_se", "dzc_top", "dzc_top_se", "dzc_end", "dzc_end_se", "de_max",
+              "de_max_se", "de_max_P",
               "e_1se", "e_2se", "scored", "dzc_max", "dzc_max_se", "what", "options"]
     with open(os.path.join(args.out, "levers.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
@@ -146,26 +191,36 @@ def table(args):
         for r in results:
             w.writerow({k: (f"{r[k]:.6g}" if isinstance(r.get(k), float) else r.get(k, ""))
                         for k in fields})
+    top = next((r["P_top"] for r in results if r.get("P_top")), None)
     lines = [f"{SAMPLE}, N = {4 * args.cells ** 3}, specimens (seeds) {args.seeds}, 1 rank "
-             f"each, {args.jobs} at a time. Per lever: stage steps of the 57 stages per "
-             "specimen (mean ± se), the paired ratio to the reference, and the bias in e "
-             "(mean over the specimens of e_lever - e_reference ± se) per range: the largest "
-             "|mean| of the range; states beyond 1 and 2 se (of the states with an se; "
-             "without a bias about 32 % and 5 % of them), the largest z_c bias.",
+             f"each, {args.jobs} at a time. Per lever: the steps of the 57 stages per "
+             "specimen (mean ± se), their paired ratio to the reference, the share of the "
+             "steps run undamped (before a stage's first damped run), the damped runs per "
+             "specimen (one more after each failed verification); the bias, the mean over "
+             "the specimens of lever - reference ± se: in e the largest |mean| in Regime I "
+             "(loading P* <= 0.01) and in the collapse (0.01 < P* <= 3.2), with the count of "
+             "these 15 states beyond 2 se; the dense branch keeps the e its collapse ended "
+             f"with, so it is given by two states, the top of the loading (P* = {top:g}) and "
+             "the end of the unloading, in e and z_c.",
              "",
-             "| lever | stage steps per specimen | / reference | wall per specimen (s) | "
-             "Regime I | collapse | rest | largest (at) | >1 se | >2 se | z_c | what |",
-             "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|"]
+             "| lever | stage steps per specimen | / reference | undamped share | damped runs "
+             "| wall per specimen (s) | e: Regime I | e: collapse | >2 se | e at the top | "
+             "e at the end | z_c at the top | z_c at the end | what |",
+             "|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|---|"]
     for r in results:
         lev = r["name"] != REFERENCE
         cells = [f"{r['steps_mean'] / 1e6:.2f}M ± {r['steps_se'] / 1e6:.2f}M",
                  _pm(r["ratio_mean"], r["ratio_se"], 3).lstrip("+") if lev else "1",
+                 _pm(r["undamped_mean"], r["undamped_se"], 2).lstrip("+"),
+                 _pm(r["damped_runs_mean"], r["damped_runs_se"], 0).lstrip("+"),
                  f"{r['wall_mean']:.0f} ± {r['wall_se']:.0f}"]
         if lev:
-            cells += [_pm(r[f"de_{k}"], r[f"de_{k}_se"], 3) for k in RANGES]
-            cells += [f"{_pm(r['de_max'], r['de_max_se'], 3)} ({r['de_max_P']})",
-                      f"{r['e_1se']}/{r['scored']}", f"{r['e_2se']}/{r['scored']}",
-                      _pm(r["dzc_max"], r["dzc_max_se"], 3)]
+            cells += [_pm(r["de_I"], r["de_I_se"], 3), _pm(r["de_collapse"],
+                                                            r["de_collapse_se"], 3),
+                      f"{r['e_2se']}/{r['scored']}",
+                      _pm(r["de_top"], r["de_top_se"], 3), _pm(r["de_end"], r["de_end_se"], 3),
+                      _pm(r["dzc_top"], r["dzc_top_se"], 3),
+                      _pm(r["dzc_end"], r["dzc_end_se"], 3)]
         else:
             cells += ["-"] * 7
         lines.append(f"| {r['name']} | " + " | ".join(cells) + f" | {r['what']} |")
@@ -177,11 +232,12 @@ def table(args):
 
 def plot(results, args):
     """left: the largest |bias| in e (± se) against the paired steps ratio; right: the bias
-    in e per state (± se) against P*, loading and unloading"""
+    in e per state (± se) in program order"""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     levers = [r for r in results if r["name"] != REFERENCE and r.get("states")]
+    turn = None
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
     for k, r in enumerate(levers):
         color = f"C{k}"
@@ -189,24 +245,26 @@ def plot(results, args):
                     fmt="o", color=color, capsize=3)
         ax.annotate(r["name"], (r["ratio_mean"], abs(r["de_max"])), fontsize=8,
                     xytext=(5, 3), textcoords="offset points")
-        for branch, style in (("loading", "-"), ("unloading", "--")):
-            pts = [s for s in r["states"] if s["branch"] == branch and s["d_e_se"] is not None]
-            if not pts:
-                continue
-            p = [s["P_star"] for s in pts]
-            m = [s["d_e_mean"] for s in pts]
-            se = [s["d_e_se"] for s in pts]
-            bx.plot(p, m, style, color=color, lw=1,
-                    label=r["name"] if branch == "loading" else None)
-            bx.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
-                            color=color, alpha=0.15, lw=0)
+        pts = [q for q in r["states"] if q["d_e_se"] is not None]
+        n = [q["state"] for q in pts]
+        m = [q["d_e_mean"] for q in pts]
+        se = [q["d_e_se"] for q in pts]
+        bx.plot(n, m, "-", color=color, lw=1, label=r["name"])
+        bx.fill_between(n, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
+                        color=color, alpha=0.12, lw=0)
+        turn = max((q["state"] for q in r["states"] if q["branch"] == "loading"), default=None)
+    if levers and turn:
+        decades = [q for q in levers[0]["states"]
+                   if abs(math.log10(q["P_star"]) - round(math.log10(q["P_star"]))) < 1e-6]
+        bx.set_xticks([q["state"] for q in decades])
+        bx.set_xticklabels([f"{q['P_star']:g}" for q in decades], rotation=90, fontsize=7)
+        bx.axvline(turn + 0.5, color="0.6", lw=0.8, ls="--")
     ax.axvline(1.0, color="0.6", lw=0.8)
     ax.axhline(0.01, color="C3", ls=":", lw=0.8)
     ax.set_xlabel("stage steps / reference (paired, mean ± se)")
     ax.set_ylabel("largest |mean e - e_reference| over the states (± se)")
     bx.axhline(0.0, color="0.6", lw=0.8)
-    bx.set_xscale("log")
-    bx.set_xlabel("P* (loading solid, unloading dashed)")
+    bx.set_xlabel("P* of the states in program order (unloading after the dashed line)")
     bx.set_ylabel("mean e - e_reference (band: ± se)")
     bx.legend(fontsize=8)
     fig.suptitle(f"{SAMPLE}, N = {4 * args.cells ** 3}: levers against the default "

@@ -44,6 +44,10 @@ background damping from the start (--quench 0) and uses a light cell (--mfac 0.0
 translational kinetic energy; "quick" is damped with E (or K_N) times 0.01 while the
 largest P* so far is at most --pswitch (32). Polydisperse samples use the Soulie capillary
 law (the thesis, 3.2.2.3; --var law=maugis for the other).
+How a stage reaches equilibrium (levers measured against the default as paired ensembles,
+doc/benchmarks.md): --cundall G puts Cundall's local damping (fix damping/cundall) in place
+of the viscous background damping, --pramp N ramps each stage's stress from the previous
+P* over N steps.
 The time step is 0.25 (--dtfrac) of the critical step of the stiffest contact present, reset
 every 100 steps (--dtauto, fix wetgran/timestep); --dtauto 0 fixes it per stage at the
 critical step of the overlap --dtoverlap (the one overlap of the time step: the pair's
@@ -284,13 +288,15 @@ def stiffness(stages, soft, pswitch, kappa=0.0, kappa_unit=0.0):
 PRESETS = {
     # the thesis' protocol (SCENES.md 1.5) as far as it reaches equilibrium: the physical
     # stiffness from the aggregation on, only the contact damping while the contact network
-    # still changes (undamped windows of 300000 steps in the aggregation, 100000 in the
-    # stages), then background damping to quench the vibrations the contact damping cannot
+    # still changes (undamped windows of 300000 steps in the aggregation, 20000 in the
+    # stages: the same states as 100000 within the ensemble's scatter in 0.62 of the stage
+    # steps, doc/benchmarks.md), then background damping to quench the vibrations the
+    # contact damping cannot
     # reach (doc/results.md), a cell of the total grain mass, criterion 4 on the total
     # (translational + rotational) kinetic energy per grain; dt = 0.25 of the critical step
     # of the stiffest contact present
     "thesis": {"soft": 1.0, "pswitch": 32.0, "kappa": 0.0, "dtfrac": 0.25, "dtauto": 100,
-               "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 100000,
+               "dtoverlap": 1e-5, "prep_soft": 1.0, "tvisc": 1e-3, "quench": 20000,
                "prep_quench": 300000, "mfac": 1.0, "energy": "total"},
     # departures for speed: aggregation at E/100 (raised in steps at stage 1), background
     # damping time 1e-3 s, cell of 0.03 times the grain mass, translational kinetic energy
@@ -991,7 +997,9 @@ def parser():
                          "this many steps, equilibrium not checked before its end (0, the "
                          "default: a step)")
     ap.add_argument("--quench", type=int,
-                    help="steps of the undamped windows (thesis 100000): the aggregation and "
+                    help="steps of the undamped windows of the stages (thesis 20000; 100000 "
+                         "gives the same states in 1.6 times the steps, doc/benchmarks.md): "
+                         "the aggregation and "
                          "each stage run undamped while the contact network still changes, "
                          "and the background damping then only quenches the vibrations; 0: "
                          "damped from the start (damped, quick)")
