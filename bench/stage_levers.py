@@ -4,8 +4,9 @@
     /usr/bin/python3 bench/stage_levers.py [--cells 5] [--seeds 1-4] [--jobs 2] [--out DIR]
                                            [--only NAME,...] [--table-only]
 
-The reference is the default preset (the thesis' protocol, tools/wetgran_study.py
---preset thesis) on an ensemble of fresh specimens of F30V1Vm3 (--seeds); every lever loads
+The reference is the thesis preset (tools/wetgran_study.py --preset thesis) with the stage
+windows it had when this was measured (--quench 100000; the default is now 20000, the
+lever quench_20k), on an ensemble of fresh specimens of F30V1Vm3 (--seeds); every lever loads
 the same prepared specimens (--specimen) with one setting changed, so that per specimen the
 two paths differ only by that setting. A loose packing's path is chaotic, so a lever is
 judged by its ensemble bias (tools/wetgran_ensemble.py compare, paired by seed): per state
@@ -37,12 +38,17 @@ import wetgran_ensemble as we  # noqa: E402
 
 SAMPLE = "F30V1Vm3"
 REFERENCE = "thesis"
+# the reference: the default preset as it was measured here, with stage windows of 100000
+# steps (the default is now 20000, the lever quench_20k); every configuration starts from
+# it, so that a rerun reproduces the table
+BASE = ["--preset", "thesis", "--quench", "100000"]
 # name: (driver options on top of the default preset, what the configuration changes)
 CONFIGS = {
-    REFERENCE: ([], "the default (--preset thesis): undamped windows of 100000 steps while "
-                    "z_c changes by more than 0.003 per window, then fix viscous and "
-                    "viscous/sphere (damping time 1e-3 s); the stress a step"),
-    "quench_20k": (["--quench", "20000"], "undamped windows of 20000 steps (100000)"),
+    REFERENCE: ([], "--preset thesis with its earlier stage windows (--quench 100000): "
+                    "undamped windows of 100000 steps while z_c changes by more than 0.003 "
+                    "per window, then fix viscous and viscous/sphere (damping time 1e-3 s); "
+                    "the stress a step"),
+    "quench_20k": (["--quench", "20000"], "undamped windows of 20000 steps (the default now)"),
     "quench_5k": (["--quench", "5000"], "undamped windows of 5000 steps"),
     "quench_0": (["--quench", "0"], "no undamped windows: the viscous damping from the start of "
                                     "every stage (as --preset damped)"),
@@ -65,7 +71,8 @@ def run_driver(args, name):
     options, _ = CONFIGS[name]
     out = os.path.join(args.out, name)
     cmd = [sys.executable, DRIVER, SAMPLE, "--cells", str(args.cells), "--seeds", args.seeds,
-           "--jobs", str(args.jobs), "--dumps", "none", "--no-figures", "--out", out] + options
+           "--jobs", str(args.jobs), "--dumps", "none", "--no-figures", "--out", out] + BASE + \
+        options
     if name != REFERENCE:
         cmd += ["--specimen", os.path.join(args.out, REFERENCE)]
     start = time.time()
@@ -245,6 +252,9 @@ def plot(results, args):
                     fmt="o", color=color, capsize=3)
         ax.annotate(r["name"], (r["ratio_mean"], abs(r["de_max"])), fontsize=8,
                     xytext=(5, 3), textcoords="offset points")
+        if r.get("de_top") is not None:
+            ax.errorbar(r["ratio_mean"], abs(r["de_top"]), yerr=r["de_top_se"], fmt="o",
+                        mfc="none", color=color, capsize=2)
         pts = [q for q in r["states"] if q["d_e_se"] is not None]
         n = [q["state"] for q in pts]
         m = [q["d_e_mean"] for q in pts]
@@ -262,7 +272,8 @@ def plot(results, args):
     ax.axvline(1.0, color="0.6", lw=0.8)
     ax.axhline(0.01, color="C3", ls=":", lw=0.8)
     ax.set_xlabel("stage steps / reference (paired, mean ± se)")
-    ax.set_ylabel("largest |mean e - e_reference| over the states (± se)")
+    ax.set_ylabel("|mean e - e_reference| ± se\nfilled: largest in Regime I and the "
+                  "collapse; open: top of the loading", fontsize=8)
     bx.axhline(0.0, color="0.6", lw=0.8)
     bx.set_xlabel("P* of the states in program order (unloading after the dashed line)")
     bx.set_ylabel("mean e - e_reference (band: ± se)")
