@@ -341,6 +341,17 @@ def thermo_column(log, column):
 
 
 class Protocol(unittest.TestCase):
+    def loaded(self, tmp, name, options):
+        """a 32-grain specimen prepared with the default, then loaded (--specimen) with
+        options; the folder of the loading"""
+        first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, name)
+        if not os.path.exists(os.path.join(first, "prepare.csv")):
+            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first] + options + SHORT)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        return out
+
     def coefficients(self, out):
         """The pair_coeff lines LAMMPS executed in the preparation and in stage 1 (after
         variable substitution, as echoed in their logs)."""
@@ -380,12 +391,7 @@ class Protocol(unittest.TestCase):
         # at all (--tvisc 0): the stage reaches the four criteria (total kinetic energy
         # per grain) on the contact damping alone; the cell mass is the grain mass
         with tempfile.TemporaryDirectory() as tmp:
-            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "undamped")
-            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--tvisc", "0",
-                               "--stop-after", "2"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            out = self.loaded(tmp, "undamped", ["--tvisc", "0", "--stop-after", "2"])
             rows = list(csv.DictReader(open(os.path.join(out, "states.csv"))))
             prep = list(csv.DictReader(open(os.path.join(out, "prepare.csv"))))
             for r in prep + rows:
@@ -409,12 +415,8 @@ class Protocol(unittest.TestCase):
         # before the ramp's end; stage 1 (no previous stage) has no ramp
         ramp = 3000
         with tempfile.TemporaryDirectory() as tmp:
-            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "ramp")
-            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--pramp",
-                               str(ramp), "--var", "thermo=500", "--stop-after", "3"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            out = self.loaded(tmp, "ramp", ["--pramp", str(ramp), "--var", "thermo=500",
+                                            "--stop-after", "3"])
             punit = float(read_rows(os.path.join(out, "scales.csv"))[0]["P_unit"])
             rows = read_rows(os.path.join(out, "states.csv"))
             p1, p2 = (float(r["P_star"]) for r in rows[:2])
@@ -440,12 +442,8 @@ class Protocol(unittest.TestCase):
         # of fix viscous and viscous/sphere; the state is accepted on the interaction forces
         # alone (the verification without the damping)
         with tempfile.TemporaryDirectory() as tmp:
-            first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, "cundall")
-            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
-            done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first, "--cundall",
-                               "0.5", "--quench", "0", "--stop-after", "3"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            out = self.loaded(tmp, "cundall", ["--cundall", "0.5", "--quench", "0",
+                                               "--stop-after", "3"])
             for n in (1, 2):
                 with open(os.path.join(out, "stages", f"{n:03d}.log")) as f:
                     log = f.read()
