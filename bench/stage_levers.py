@@ -58,8 +58,6 @@ CONFIGS = {
     "pramp": (["--pramp", "10000"],
               "the stress ramped geometrically from the previous P* over 10000 steps"),
     "quench_20k_pramp": (["--quench", "20000", "--pramp", "10000"], "quench_20k and pramp"),
-    "quench_5k_pramp": (["--quench", "5000", "--pramp", "10000"], "quench_5k and pramp"),
-    "dt_0.5": (["--dtfrac", "0.5"], "a time step of 0.5 of the critical step (0.25)"),
     "null": (["--dtfrac", "0.24"], "the default with a time step 4 % smaller: a setting "
                                    "without a physical effect (null test of the comparison)"),
 }
@@ -135,8 +133,7 @@ def summary(args, name, reference_runs, n_states):
                                      for r in complete[s])}
     if name == REFERENCE:
         return row
-    sub = os.path.join(args.out, name)
-    rows, ranges = we.compare(os.path.join(args.out, REFERENCE), folder, out=sub,
+    rows, ranges = we.compare(os.path.join(args.out, REFERENCE), folder, out=folder,
                               label_a=REFERENCE, label_b=name, figures=False)
     row["states"] = rows
     for key in RANGES:
@@ -244,7 +241,6 @@ def plot(results, args):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     levers = [r for r in results if r["name"] != REFERENCE and r.get("states")]
-    turn = None
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
     for k, r in enumerate(levers):
         color = f"C{k}"
@@ -262,8 +258,8 @@ def plot(results, args):
         bx.plot(n, m, "-", color=color, lw=1, label=r["name"])
         bx.fill_between(n, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
                         color=color, alpha=0.12, lw=0)
-        turn = max((q["state"] for q in r["states"] if q["branch"] == "loading"), default=None)
-    if levers and turn:
+    if levers:
+        turn = max(q["state"] for q in levers[0]["states"] if q["branch"] == "loading")
         decades = [q for q in levers[0]["states"]
                    if abs(math.log10(q["P_star"]) - round(math.log10(q["P_star"]))) < 1e-6]
         bx.set_xticks([q["state"] for q in decades])

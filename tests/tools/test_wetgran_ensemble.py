@@ -345,9 +345,8 @@ class Protocol(unittest.TestCase):
         """a 32-grain specimen prepared with the default, then loaded (--specimen) with
         options; the folder of the loading"""
         first, out = os.path.join(tmp, "thesis"), os.path.join(tmp, name)
-        if not os.path.exists(os.path.join(first, "prepare.csv")):
-            done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
-            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        done = run_driver(["F30V1Vm3", "--out", first, "--stop-after", "1"] + SHORT)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         done = run_driver(["F30V1Vm3", "--out", out, "--specimen", first] + options + SHORT)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         return out
