@@ -4,6 +4,7 @@ comparison of two ensembles (the unit in which every protocol effect is stated).
 
     wetgran_ensemble.py aggregate DIR [--fit lo,hi] [--no-figures]
     wetgran_ensemble.py compare A B [--out DIR] [--label-a A --label-b B]
+    wetgran_ensemble.py compare A B --at sigma_m_star   (at equal measured mean stress)
 
 An ensemble folder (made by ``wetgran_study.py SAMPLE --seeds 1-8``) holds one study folder
 per specimen, ``seed<k>/`` with its ``states.csv``. Members run the same program, so their
@@ -44,6 +45,18 @@ the means. A or B may instead be a stored ``ensemble.csv`` (an earlier aggregati
 member folders are not at hand, e.g. one of ``doc/results/``): the comparison is then not
 paired, per state the difference of the means and sqrt(se_A^2 + se_B^2), each side over its
 own specimens in equilibrium.
+
+**compare --at sigma_m_star** (or ``sigma1_star``) compares A and B at equal *measured*
+stress instead of state by state: the isotropic against the oedometric loading of the same
+specimens at equal mean stress sigma_m* = (sigma_1 + sigma_2 + sigma_3)/3 / P_unit (thesis
+Fig. 4.11), whose programs reach different sigma_m* at the same state. Per branch (loading,
+unloading), each member's e, z_c and z_d against log10 of its measured stress (its states in
+equilibrium) are interpolated linearly at A's prescribed P* of that branch, where both
+members' curves reach it; paired by seed as above (or, with a stored table, the ensembles'
+mean curves and sqrt(se_A^2 + se_B^2) with se interpolated alike). Writes
+``compare-at-<column>.csv``, ``.md`` (per branch the largest |difference| and the counts
+beyond one and two standard errors, and the range of the stress each ensemble spans on the
+branch) and ``.png`` (e, z_c, z_d against log stress).
 """
 
 import argparse
@@ -410,6 +423,207 @@ def compare(folder_a, folder_b, out=None, label_a="A", label_b="B", figures=True
     return rows, summary
 
 
+# the measured stresses compare --at interpolates at (state columns of dimensionless stress)
+AT = ("sigma_m_star", "sigma1_star")
+
+
+def branch_curve(points):
+    """[(log10 x, y)] sorted by x, the points with x > 0 and y defined."""
+    return sorted((math.log10(x), y) for x, y in points
+                  if x is not None and y is not None and x > 0)
+
+
+def interpolate(curve, lx):
+    """y at log10 x = LX on a curve of branch_curve(), linear between its two neighbours;
+    None outside the curve's range."""
+    if len(curve) < 1 or lx < curve[0][0] or lx > curve[-1][0]:
+        return None
+    for (x0, y0), (x1, y1) in zip(curve, curve[1:]):
+        if x0 <= lx <= x1:
+            return y0 if x1 == x0 else y0 + (y1 - y0) * (lx - x0) / (x1 - x0)
+    return curve[0][1]        # a curve of one point, at that point
+
+
+def member_curves(rows, at, quantities):
+    """{(branch, q): curve} of one member: Q against log10 AT over its states in equilibrium."""
+    out = {}
+    for branch in ("loading", "unloading"):
+        eq = [r for r in rows if r["branch"] == branch and in_equilibrium(r)]
+        for q in quantities:
+            out[branch, q] = branch_curve((number(r, at), number(r, q)) for r in eq)
+    return out
+
+
+def table_curves(table, at, quantities):
+    """{(branch, q): curve} and {(branch, q): se curve} of a stored or aggregated table."""
+    curves, errors = {}, {}
+    for branch in ("loading", "unloading"):
+        rows = [r for r in table if r["branch"] == branch]
+        for q in quantities:
+            curves[branch, q] = branch_curve((r.get(f"{at}_mean"), r.get(f"{q}_mean"))
+                                             for r in rows)
+            errors[branch, q] = branch_curve((r.get(f"{at}_mean"), r.get(f"{q}_se"))
+                                             for r in rows)
+    return curves, errors
+
+
+def compare_at_stress(a, b, at="sigma_m_star", quantities=MAIN):
+    """Rows of compare --at: per branch and per prescribed P* of A on that branch, B - A at
+    equal measured AT (see the module's doc). A and B: ensemble folders (paired by seed) or
+    tables (lists of ensemble rows, not paired)."""
+    if at not in AT:
+        raise EnsembleError(f"--at {at}: not one of {', '.join(AT)}")
+    paired = isinstance(a, dict) and isinstance(b, dict)
+    if paired:
+        seeds = sorted(set(a) & set(b))
+        if not seeds:
+            raise EnsembleError(f"no common seeds: A has {sorted(a)}, B has {sorted(b)}")
+        ca = {s: member_curves(a[s], at, quantities) for s in seeds}
+        cb = {s: member_curves(b[s], at, quantities) for s in seeds}
+        grid_rows = max(a.values(), key=len)
+    else:
+        table_a = a if not isinstance(a, dict) else aggregate_states(a)
+        table_b = b if not isinstance(b, dict) else aggregate_states(b)
+        (ma, sa), (mb, sb) = (table_curves(t, at, quantities) for t in (table_a, table_b))
+        grid_rows = table_a
+    out = []
+    for branch in ("loading", "unloading"):
+        grid = sorted({float(r["P_star"]) for r in grid_rows if r["branch"] == branch})
+        if branch == "unloading":
+            grid.reverse()
+        for p in grid:
+            lx = math.log10(p)
+            row = {"branch": branch, at: p}
+            for q in quantities:
+                if paired:
+                    pairs = [(interpolate(ca[s][branch, q], lx), interpolate(cb[s][branch, q], lx))
+                             for s in seeds]
+                    pairs = [(x, y) for x, y in pairs if x is not None and y is not None]
+                    m_a = mean_sd_se([x for x, _ in pairs])[0]
+                    m_b = mean_sd_se([y for _, y in pairs])[0]
+                    d, _, se = mean_sd_se([y - x for x, y in pairs])
+                    n = len(pairs)
+                else:
+                    m_a, m_b = interpolate(ma[branch, q], lx), interpolate(mb[branch, q], lx)
+                    e_a, e_b = interpolate(sa[branch, q], lx), interpolate(sb[branch, q], lx)
+                    d = m_b - m_a if None not in (m_a, m_b) else None
+                    se = math.hypot(e_a, e_b) if d is not None and None not in (e_a, e_b) \
+                        else None
+                    n = None
+                row.update({f"a_{q}_mean": m_a, f"b_{q}_mean": m_b, f"d_{q}_mean": d,
+                            f"d_{q}_se": se})
+                if paired:
+                    row[f"n_pairs_{q}"] = n
+            if any(row[f"d_{q}_mean"] is not None for q in quantities):
+                out.append(row)
+    return out
+
+
+def stress_span(source, at, branch):
+    """(lowest, highest) AT of a branch: over the members' states in equilibrium (a dict of
+    members) or the means of a table."""
+    if isinstance(source, dict):
+        xs = [number(r, at) for rows in source.values() for r in rows
+              if r["branch"] == branch and in_equilibrium(r)]
+    else:
+        xs = [r.get(f"{at}_mean") for r in source if r["branch"] == branch]
+    xs = [x for x in xs if x is not None and x > 0]
+    return (min(xs), max(xs)) if xs else (None, None)
+
+
+def compare_at(folder_a, folder_b, at="sigma_m_star", out=None, label_a="A", label_b="B",
+               figures=True):
+    """compare-at-AT.csv, .md and .png of B against A at equal measured stress AT; returns
+    the rows."""
+    paired = os.path.isdir(folder_a) and os.path.isdir(folder_b)
+    src_a, src_b = ((members(f) if paired else
+                     aggregate_states(members(f)) if os.path.isdir(f) else stored_table(f))
+                    for f in (folder_a, folder_b))
+    rows = compare_at_stress(src_a, src_b, at)
+    out = compare_folder(folder_b, out)
+    os.makedirs(out, exist_ok=True)
+    base = os.path.join(out, f"compare-at-{at}")
+    write_table(base + ".csv", rows)
+    how = (f"Paired by seed ({len(set(src_a) & set(src_b))} specimens): per point the mean "
+           "over the pairs of B - A ± its standard error" if paired else
+           "Not paired (a stored ensemble table): the mean curves' difference B - A ± "
+           "sqrt(se_A^2 + se_B^2)")
+    lines = [f"# {label_b} against {label_a} at equal {at}", "", f"A = {folder_a}",
+             f"B = {folder_b}", "",
+             how + f", both interpolated in log10 {at} at A's prescribed P* of each branch; "
+             "per branch the largest |mean difference| and the count of points beyond one "
+             "and two standard errors.", "",
+             f"| branch | {at} of A | {at} of B | points | " + " | ".join(
+                 f"{q}: largest mean diff (at {at}) | >1 se | >2 se" for q in MAIN) + " |",
+             "|---|--:|--:|--:|" + "--:|--:|--:|" * len(MAIN)]
+    for branch in ("loading", "unloading"):
+        mine = [r for r in rows if r["branch"] == branch]
+        if not mine:
+            continue
+        spans = []
+        for src in (src_a, src_b):
+            lo, hi = stress_span(src, at, branch)
+            spans.append(f"{lo:.3g} - {hi:.3g}" if lo is not None else "-")
+        cells = []
+        for q in MAIN:
+            have = [r for r in mine if r[f"d_{q}_mean"] is not None]
+            if not have:
+                cells += ["-", "0", "0"]
+                continue
+            big = max(have, key=lambda r: abs(r[f"d_{q}_mean"]))
+            cells += [f"{_pm(big[f'd_{q}_mean'], big[f'd_{q}_se'])} ({big[at]:.3g})",
+                      str(sum(1 for r in have if r[f"d_{q}_se"]
+                              and abs(r[f"d_{q}_mean"]) > r[f"d_{q}_se"])),
+                      str(sum(1 for r in have if r[f"d_{q}_se"]
+                              and abs(r[f"d_{q}_mean"]) > 2 * r[f"d_{q}_se"]))]
+        lines.append(f"| {branch} | {spans[0]} | {spans[1]} | {len(mine)} | "
+                     + " | ".join(cells) + " |")
+    with open(base + ".md", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    if figures:
+        tables = {label: (aggregate_states(src) if isinstance(src, dict) else src)
+                  for label, src in ((label_a, src_a), (label_b, src_b))}
+        plot_at(tables, at, base + ".png")
+    return rows
+
+
+def plot_at(tables, at, path):
+    """e, z_c and z_d against log10 AT of several ensemble tables: means with a band of one
+    standard error (dashed: unloading)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    label_x = {"sigma_m_star": r"$\sigma_m^*$", "sigma1_star": r"$\sigma_1^*$"}[at]
+    for label, rows in tables.items():
+        for ax, qs in ((axes[0], ("e",)), (axes[1], ("z_c", "z_d"))):
+            for q in qs:
+                color = None
+                for branch, ls in (("loading", "-"), ("unloading", "--")):
+                    pts = sorted((r[f"{at}_mean"], r[f"{q}_mean"], r[f"{q}_se"] or 0.0)
+                                 for r in rows if r["branch"] == branch
+                                 and r.get(f"{at}_mean") and r[f"{q}_mean"] is not None)
+                    if not pts:
+                        continue
+                    x, m, se = (list(c) for c in zip(*pts))
+                    name = label if len(qs) == 1 else f"{q} {label}"
+                    line, = ax.semilogx(x, m, ls, color=color, marker="o", ms=2,
+                                        label=name if branch == "loading" else None)
+                    color = line.get_color()
+                    ax.fill_between(x, [u - v for u, v in zip(m, se)],
+                                    [u + v for u, v in zip(m, se)], color=color, alpha=0.3,
+                                    lw=0)
+            ax.set_xlabel(label_x + " (measured)")
+            ax.legend(fontsize=8)
+    axes[0].set_ylabel("e")
+    axes[1].set_ylabel("coordination")
+    axes[0].set_title("means ± 1 se (dashed: unloading)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def plot_compare(ensembles, path):
     """e against log P* of several ensembles: means with a band of one standard error."""
     import matplotlib
@@ -525,11 +739,18 @@ def main(argv=None, prog="wetgran_ensemble.py"):
     c.add_argument("--out", help="folder of compare.csv/md (default B, or B's folder)")
     c.add_argument("--label-a", default="A")
     c.add_argument("--label-b", default="B")
+    c.add_argument("--at", choices=AT, help="compare at equal measured stress instead of "
+                                           "state by state (e.g. isotropic against "
+                                           "oedometric at equal sigma_m*)")
     args = ap.parse_args(argv)
     try:
         if args.command == "aggregate":
             aggregate(args.folder, args.fit, not args.no_figures)
             print(open(os.path.join(args.folder, "summary.md")).read())
+        elif args.at:
+            compare_at(args.a, args.b, args.at, args.out, args.label_a, args.label_b)
+            print(open(os.path.join(compare_folder(args.b, args.out),
+                                    f"compare-at-{args.at}.md")).read())
         else:
             compare(args.a, args.b, args.out, args.label_a, args.label_b)
             print(open(os.path.join(compare_folder(args.b, args.out), "compare.md")).read())

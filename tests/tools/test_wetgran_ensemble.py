@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """tools/wetgran_ensemble.py and wetgran_study.py --seeds: the per-state aggregation (mean,
 standard deviation, standard error over the members in equilibrium) and the paired
-comparison of two ensembles, against values computed here with numpy from the
+comparison of two ensembles, state by state and at equal measured mean stress (lines in
+log sigma_m* whose difference is known), against values computed here with numpy from the
 per-specimen tables; lambda and the end of Regime I of a member against a fit done here;
 bad ensembles. With WETGRAN_LMP (build/lmp): an ensemble of 3 short 32-grain specimens
 (2 at a time) whose ensemble.csv equals the aggregation of its members' tables, resumed
@@ -241,6 +242,66 @@ class Compare(unittest.TestCase):
                 we.compare(bad, b, out=out)
             with self.assertRaisesRegex(we.EnsembleError, "no such ensemble folder or"):
                 we.compare(os.path.join(tmp, "missing.csv"), b, out=out)
+
+    def test_at_equal_mean_stress(self):
+        # e and z_c linear in log10 sigma_m* on each branch (so that the interpolation is
+        # exact), B's mean stress 0.7 of A's at the same state (the oedometric program's
+        # sigma_m* < sigma_1*): B - A at A's prescribed P* is the offset of the lines plus
+        # the specimens' own offsets, computed here; A's largest P* is beyond B's reach
+        with tempfile.TemporaryDirectory() as tmp:
+            rng = random.Random(11)
+            offsets = {}
+            for name, ratio, shift in (("a", 1.0, 0.0), ("b", 0.7, -0.05)):
+                for seed in (1, 2, 3):
+                    de, dz = rng.gauss(0, 0.02), rng.gauss(0, 0.05)
+                    offsets[name, seed] = (de, dz)
+                    rows = []
+                    for state, branch, p in PROGRAM:
+                        x = ratio * p
+                        slope = 0.2 if branch == "loading" else 0.01
+                        rows.append({"state": state, "branch": branch, "P_star": p,
+                                     "sigma_m_star": x, "e": 2.3 - slope * math.log10(x)
+                                     + shift + de, "z_c": 4 + 0.3 * math.log10(x) + dz,
+                                     "z_d": 1.0, "equilibrium": 1, "steps": 1000})
+                    d = os.path.join(tmp, name, f"seed{seed}")
+                    os.makedirs(d)
+                    with open(os.path.join(d, "states.csv"), "w", newline="") as f:
+                        w = csv.DictWriter(f, list(rows[0]))
+                        w.writeheader()
+                        w.writerows(rows)
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            rows = we.compare_at(a, b, "sigma_m_star", label_a="iso", label_b="oedo")
+            # loading: A's P* 0.001 (B reaches 0.0007 only from below) to 0.1 (B's top is
+            # 0.7); A's P* = 1 is beyond B's loading branch; unloading: 0.001 only (B's
+            # unloading spans 0.0007 - 0.07)
+            got = {(r["branch"], r["sigma_m_star"]): r for r in rows}
+            self.assertEqual(sorted(got), sorted([("loading", 0.001), ("loading", 0.01),
+                                                  ("loading", 0.1), ("unloading", 0.001)]))
+            for r in rows:
+                de = np.array([offsets["b", s][0] - offsets["a", s][0] for s in (1, 2, 3)])
+                dz = np.array([offsets["b", s][1] - offsets["a", s][1] for s in (1, 2, 3)])
+                # B's line at A's x: the same x, so only the shift and the offsets remain
+                self.assertAlmostEqual(r["d_e_mean"], -0.05 + de.mean(), places=10)
+                self.assertAlmostEqual(r["d_e_se"], de.std(ddof=1) / math.sqrt(3), places=10)
+                self.assertAlmostEqual(r["d_z_c_mean"], dz.mean(), places=10)
+                self.assertEqual(r["n_pairs_e"], 3)
+            md = open(os.path.join(b, "compare-at-sigma_m_star.md")).read()
+            self.assertIn("0.0007 - 0.7", md)      # B's loading span
+            self.assertGreater(os.path.getsize(os.path.join(b, "compare-at-sigma_m_star.png")),
+                               10000)
+            # not paired, from stored tables: the mean lines' difference, se from both
+            for name in ("a", "b"):
+                we.aggregate(os.path.join(tmp, name), figures=False)
+            ta, tb = (os.path.join(tmp, n, "ensemble.csv") for n in ("a", "b"))
+            rows = we.compare_at(ta, tb, "sigma_m_star", out=os.path.join(tmp, "u"))
+            for r in rows:
+                ea = np.array([offsets["a", s][0] for s in (1, 2, 3)])
+                eb = np.array([offsets["b", s][0] for s in (1, 2, 3)])
+                self.assertAlmostEqual(r["d_e_mean"], -0.05 + eb.mean() - ea.mean(), places=10)
+                self.assertAlmostEqual(r["d_e_se"], math.sqrt(
+                    (ea.var(ddof=1) + eb.var(ddof=1)) / 3), places=10)
+            with self.assertRaisesRegex(we.EnsembleError, "--at P_star: not one of"):
+                we.compare_at_stress({}, {}, "P_star")
 
     def test_no_common_seed(self):
         with tempfile.TemporaryDirectory() as tmp:
