@@ -73,6 +73,9 @@ MANAGED = ("sample", "cells", "N", "np", "seed", "seeds", "jobs", "out", "preset
 DEFAULT_CLUSTER = {"runtime": 1440, "mem_mb": 4000}
 DEFAULT_OUT = "campaign-{name}-N{N}"
 PREPARED = "prepared.json"     # in a run folder: its specimen is prepared (rule prepare)
+# the loading states of every run that are dumped besides the first and the last: those of
+# the thesis' force densities and P(N_c) (Figs. 3.14, 3.18, 3.24, 4.12: P* = 1e-2 to 10)
+DUMPED_STATES = (1e-2, 1e-1, 1.0, 10.0)
 
 
 class CampaignError(Exception):
@@ -263,8 +266,8 @@ class Campaign:
         """The wetgran_study.py command line of one run (in the study folder OUT; SPECIMEN:
         the study folder whose prepared specimen it takes)."""
         pmin = float(self.options.get("pmin", 1e-3))
-        dumps = sorted({pmin, self.pmax(sample)} | ({1e-2} if pmin < 1e-2 < self.pmax(sample)
-                                                     else set()))
+        dumps = sorted({pmin, self.pmax(sample)}
+                       | {p for p in DUMPED_STATES if pmin < p < self.pmax(sample)})
         return ([sample, "--N", str(self.N), "--seed", str(seed), "--out", out,
                  "--preset", self.preset, "--np", str(self.ranks), "--no-figures",
                  "--dumps", ",".join(f"{p:g}" for p in dumps)]

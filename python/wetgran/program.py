@@ -9,16 +9,21 @@ from .errors import StudyError
 from .paths import STUDY
 
 STEP = 0.25                  # log10 of the pressure factor between stages
+GRID_DIGITS = 6              # significant digits of a grid value as the messages print it
+# a value within this relative distance of a grid point names it: the rounding of a grid
+# value to GRID_DIGITS digits (0.316228 for 10^(-1/2)) stays below 5e-6
+GRID_TOLERANCE = 0.5 * 10.0 ** (1 - GRID_DIGITS)
 
 
 def grid_exponent(p, what):
-    """k with P* = 10^(k/4) (the stage grid); StudyError when p is not on it."""
+    """k with P* = 10^(k/4) (the stage grid): that of the grid point nearest P*, when P* is
+    that point rounded to GRID_DIGITS significant digits or closer; else StudyError."""
     if p <= 0:
         raise StudyError(f"{what} must be > 0, got {p:g}")
     k = round(math.log10(p) / STEP)
-    if abs(math.log10(p) / STEP - k) > 1e-6:
-        raise StudyError(f"{what} = {p:g} is not on the stage grid P* = 10^(k/4) "
-                         f"(nearest: {10 ** (k * STEP):.6g})")
+    if abs(p / 10 ** (k * STEP) - 1) > GRID_TOLERANCE:
+        raise StudyError(f"{what} = {p:.{GRID_DIGITS + 2}g} is not on the stage grid P* = "
+                         f"10^(k/4) (nearest: {10 ** (k * STEP):.{GRID_DIGITS}g})")
     return k
 
 

@@ -120,6 +120,11 @@ SETTINGS = (
     Setting("energy", str, _per_preset("total", "translational", "translational"),
             "kinetic energy of equilibrium criterion 4: total (translational + rotational) or "
             "translational", _both("energy"), choices=("total", "translational")),
+    Setting("agitation_unit", str, "v_star",
+            "the unit of the agitation V_0/V*: v_star, V* = sqrt(F_0 D_r/m) (thesis Eq. 3.8, "
+            "MODEL.md 2.3), or v_separation, sqrt(W/m) (Eq. 3.10, smaller by 1.84 at V_m/d^3 "
+            "= 1e-3: the reading of versions before 2026-12-24)", {"in.prepare": ("vunit",)},
+            choices=("v_star", "v_separation"), legacy="v_separation"),
     Setting("imax", float, 1e-3, "oedometric inertial number cap", _stage("imax"), above=0,
             modes=("oedometric",)),
     Setting("cap", str, "prescribed",

@@ -68,11 +68,12 @@ TABLES = {
         ('p_unit', 'P_unit = F_0 / <d^2>, so that P* = P / P_unit'),
         ('d_r', 'D_r, the rupture distance of the pair'),
         ('w', 'W = -int_0^D_r F_cap dh, the separation energy'),
-        ('v_star', 'V* = sqrt(W / <m>)'),
+        ('v_star', 'V* = sqrt(F_0 D_r / <m>), the agitation unit (thesis Eq. 3.8)'),
         ('d_mean', '<d>'),
         ('d2_mean', '<d^2>'),
         ('m_mean', '<m>'),
         ('dt_critical', 'the critical time step of the stiffest contact'),
+        ('v_separation', 'sqrt(W / <m>), the separation threshold (thesis Eq. 3.10)'),
     ),
     'clusters': (
         ('n_clusters', 'clusters, isolated grains included'),

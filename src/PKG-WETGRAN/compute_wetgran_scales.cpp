@@ -7,9 +7,11 @@
      2. P_unit = F_0 / <d^2>, so that P* = P / P_unit         (MODEL 5)
      3. D_r, the rupture distance of that pair                 (MODEL 2.3)
      4. W = -int_0^D_r F_cap dh, its separation energy         (MODEL 2.3)
-     5. V* = sqrt(W / <m>)                                     (MODEL 2.3)
+     5. V* = sqrt(F_0 D_r / <m>), the agitation unit           (MODEL 2.3, thesis Eq. 3.8)
      6. <d>, 7. <d^2>, 8. <m>
      9. the critical time step of the stiffest contact (pair_style wetgran)
+    10. sqrt(W / <m>), the separation threshold: two grains
+        that collide slower than this stick               (MODEL 2.3, thesis Eq. 3.10)
 ------------------------------------------------------------------------- */
 
 #include "compute_wetgran_scales.h"
@@ -113,9 +115,10 @@ void ComputeWetgranScales::compute_vector()
   values[P_UNIT] = f0 / d2;
   values[D_R] = rupture;
   values[W] = energy;
-  values[V_STAR] = std::sqrt(energy / m);
+  values[V_STAR] = std::sqrt(f0 * rupture / m);
   values[D_MEAN] = d;
   values[D2_MEAN] = d2;
   values[M_MEAN] = m;
   values[DT_CRITICAL] = critical;
+  values[V_SEPARATION] = std::sqrt(energy / m);
 }

@@ -79,11 +79,12 @@
   X(P_UNIT, "P_unit = F_0 / <d^2>, so that P* = P / P_unit")                                \
   X(D_R, "D_r, the rupture distance of the pair")                                           \
   X(W, "W = -int_0^D_r F_cap dh, the separation energy")                                    \
-  X(V_STAR, "V* = sqrt(W / <m>)")                                                           \
+  X(V_STAR, "V* = sqrt(F_0 D_r / <m>), the agitation unit (thesis Eq. 3.8)")              \
   X(D_MEAN, "<d>")                                                                          \
   X(D2_MEAN, "<d^2>")                                                                       \
   X(M_MEAN, "<m>")                                                                          \
-  X(DT_CRITICAL, "the critical time step of the stiffest contact")
+  X(DT_CRITICAL, "the critical time step of the stiffest contact")                         \
+  X(V_SEPARATION, "sqrt(W / <m>), the separation threshold (thesis Eq. 3.10)")
 
 // compute wetgran/clusters, global vector (doc/compute_wetgran_clusters.rst)
 #define WETGRAN_SLOTS_CLUSTERS(X)                                                          \

@@ -119,7 +119,7 @@ class CampaignFiles(unittest.TestCase):
         self.assertEqual((c.N, c.specimens, c.ranks, len(c.runs())), (108, 3, 1, 45))
         argv = c.study_argv("F30V1Vm3", 2, "X")
         self.assertEqual(float(argv[argv.index("--pmax") + 1]), 10.0)
-        self.assertEqual(argv[argv.index("--dumps") + 1], "0.001,0.01,10")
+        self.assertEqual(argv[argv.index("--dumps") + 1], "0.001,0.01,0.1,1,10")
 
     def test_mode_twins_share_their_preparation(self):
         # smoke: F30V1Vm3 and F30OV1Vm3 differ only in the mode: one preparation per seed

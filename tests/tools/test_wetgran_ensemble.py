@@ -538,7 +538,7 @@ class Protocol(unittest.TestCase):
         # the first window that changes z_c by less, and the damping starts after it
         def windows(tmp, dz):
             out = os.path.join(tmp, f"dz{dz:g}")
-            done = run_driver(["F30V6Vm3", "--seed", "1", "--out", out, "--stop-after", "1",
+            done = run_driver(["F30V6Vm3", "--seed", "2", "--out", out, "--stop-after", "1",
                                "--prep-quench", "2000", "--quench-dz", f"{dz:g}"] + SHORT)
             self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
             log = open(os.path.join(out, "stages", "000.log")).read()
@@ -561,12 +561,12 @@ class Protocol(unittest.TestCase):
             for c in changes[:-1]:
                 self.assertAlmostEqual(c * 16, round(c * 16), places=4)
                 self.assertGreaterEqual(round(c * 16), 1)
-            # half a contact above the smallest change of a later window that continued:
-            # the run of that threshold is the fine run's up to the first window that
-            # changed z_c by no more than it
-            mid = min(changes[1:-1]) + 1.0 / 32
-            stop = next(k for k, c in enumerate(changes) if c <= mid)
-            self.assertGreaterEqual(stop, 1)
+            # half a contact above the change of the first window that changed z_c less
+            # than every window before it (and still continued): the run of that threshold
+            # is the fine run's up to that window
+            stop = next(k for k in range(1, len(changes)) if changes[k] < min(changes[:k]))
+            self.assertLess(stop, len(changes) - 1)
+            mid = changes[stop] + 1.0 / 32
             self.assertEqual(windows(tmp, mid), fine[:stop + 1])
             self.assertEqual(windows(tmp, 10.0), fine[:1])
 

@@ -174,6 +174,19 @@ class Program(unittest.TestCase):
         self.assertEqual(stages[-1]["P_star"], 1e-3)
         self.assertEqual(len(dry), 1 + 16)
         self.assertTrue(all(s["branch"] == "unloading" for s in dry))
+        # a grid value as the messages print it (6 digits) names that grid point; one
+        # that differs in its 6th digit does not
+        stages = program.build_program(0.00177828, 3.16228, loops=[(0.316228, 0.0316228)],
+                                       dry_at=0.562341)
+        self.assertEqual(stages[0]["P_star"], program.p_of(-11))
+        loop = [s["P_star"] for s in stages if s["segment"] == "loop-unload"]
+        self.assertEqual((loop[0], loop[-1]), (program.p_of(-3), program.p_of(-6)))
+        dry = [s["P_star"] for s in stages if s["dry"]]
+        self.assertEqual((dry[0], max(s["P_star"] for s in stages)), (program.p_of(-1),) * 2)
+        with self.assertRaisesRegex(errors.StudyError,
+                                    r"a loop start = 0.31622\d* is not on the stage grid "
+                                    r"P\* = 10\^\(k/4\) \(nearest: 0.316228\)"):
+            program.build_program(1e-3, 10, loops=[(0.316220, 0.1)])
         for bad in (dict(pmin=1e-3, pmax=3e3), dict(pmin=1e-3, pmax=1e2, dry_at=2.0),
                     dict(pmin=1e-3, pmax=1e2, loops=[(1e3, 1)]),
                     dict(pmin=1, pmax=1e-3)):

@@ -14,7 +14,7 @@ std::vector<double> scales(Sim &s)
   s.cmd("compute sc all wetgran/scales");
   s.cmd("run 0");
   std::vector<double> v;
-  for (int k = 1; k <= 9; k++) v.push_back(s.eval("c_sc[" + std::to_string(k) + "]"));
+  for (int k = 1; k <= sc::NVALUES; k++) v.push_back(s.eval("c_sc[" + std::to_string(k) + "]"));
   return v;
 }
 
@@ -36,7 +36,11 @@ TEST(Scales, MaugisSeparationEnergyHasItsClosedForm)
     EXPECT_NEAR(v[sc::P_UNIT], f0 / (D * D), 1e-12 * f0 / (D * D));
     EXPECT_NEAR(v[sc::D_R], c, 1e-12 * c) << "Willett rupture distance V^(1/3)";
     EXPECT_NEAR(v[sc::W], k * f0 * c, 1e-10 * k * f0 * c);
-    EXPECT_NEAR(v[sc::V_STAR], std::sqrt(k * f0 * c / grain_mass(D)), 1e-10 * v[sc::V_STAR]);
+    // the agitation unit V* = sqrt(F_0 D_r / m) (thesis Eq. 3.8) and the separation threshold
+    // sqrt(W / m) (Eq. 3.10), smaller by sqrt(k)
+    EXPECT_NEAR(v[sc::V_STAR], std::sqrt(f0 * c / grain_mass(D)), 1e-12 * v[sc::V_STAR]);
+    EXPECT_NEAR(v[sc::V_SEPARATION], std::sqrt(k * f0 * c / grain_mass(D)),
+                1e-10 * v[sc::V_SEPARATION]);
     EXPECT_NEAR(v[sc::D_MEAN], D, 1e-15);
     EXPECT_NEAR(v[sc::M_MEAN], grain_mass(D), 1e-12 * grain_mass(D));
   }
@@ -112,7 +116,8 @@ TEST(Scales, PolydisperseSeparationEnergyMatchesTheIntegral)
   EXPECT_NEAR(v[sc::F0], f0, 1e-12 * f0);
   EXPECT_NEAR(v[sc::D_R], dr, 1e-12 * dr);
   EXPECT_NEAR(v[sc::W], w, 1e-8 * w);
-  EXPECT_NEAR(v[sc::V_STAR], std::sqrt(w / mmean), 1e-8 * v[sc::V_STAR]);
+  EXPECT_NEAR(v[sc::V_STAR], std::sqrt(f0 * dr / mmean), 1e-12 * v[sc::V_STAR]);
+  EXPECT_NEAR(v[sc::V_SEPARATION], std::sqrt(w / mmean), 1e-8 * v[sc::V_SEPARATION]);
 }
 
 TEST(Scales, DryGrainsHaveNoCapillaryScales)
@@ -122,6 +127,8 @@ TEST(Scales, DryGrainsHaveNoCapillaryScales)
   const auto v = scales(s);
   EXPECT_EQ(v[sc::F0], 0.0);
   EXPECT_EQ(v[sc::W], 0.0);
+  EXPECT_EQ(v[sc::V_STAR], 0.0);
+  EXPECT_EQ(v[sc::V_SEPARATION], 0.0);
   EXPECT_GT(v[sc::DT_CRITICAL], 0.0);
 }
 
