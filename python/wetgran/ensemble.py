@@ -20,14 +20,20 @@ is not finished contributes the states it has.
   deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
 * ``members.csv``: per member: seed, states, states in equilibrium, steps (stages and
   preparation), wall time, e and z_c of the prepared specimen, e at the first state and
-  the loss of the first pressure step (prepared - first), the collapse slope lambda (fit of
-  e against ln P* on the loading branch over --fit, default 0.04 <= P* <= 2), the end of
-  Regime I (the largest loading P* before e first falls more than ``REGIME_I_DROP`` below
-  its value at the first state) and the start of Regime III (the loading P* from which the
-  local slope -de/d ln P*, after its largest value, first falls below
-  ``REGIME_III_SLOPE`` lambda);
-* ``summary.md``: the same as ensemble means with standard errors, and the table of e, z_c,
-  z_d per state;
+  the loss of the first pressure step (prepared - first), the collapse slope ``lambda`` (fit
+  of e against ln P* on the loading branch over --fit, default the thesis' 0.04 <= P* <= 2),
+  ``lambda_steepest`` with its window ``P_star_steepest_lo``, ``P_star_steepest_hi`` (the
+  same fit over the one decade of consecutive loading states where it is largest: 5 states
+  of the grid), the end of Regime I by two rules: ``P_star_regime_I_end`` (the largest
+  loading P* before e first falls more than ``REGIME_I_DROP`` below its value at the first
+  state) and ``P_star_regime_I_end_relative`` (the same with a drop of
+  ``REGIME_I_RELATIVE_DROP`` times the total collapse, e at the first state minus e at the
+  largest loading P*), and ``P_star_regime_III_start``, the start of Regime III (the
+  loading P* from which the local slope -de/d ln P*, after its largest value, first falls
+  below ``REGIME_III_SLOPE`` lambda); the rules are those of wetgran/regimes.py;
+* ``summary.md``: the same as ensemble means with standard errors (with the windows of the
+  steepest decades and how many members have each), lambda_steepest - lambda (mean and
+  standard error over the members that have both), and the table of e, z_c, z_d per state;
 * ``figures/ensemble-compression.png`` (e against log P*: mean, band of one standard error
   and one standard deviation, loading and unloading distinguished) and
   ``figures/ensemble-coordination.png`` (z_c, z_d, z_+, z_-).
@@ -68,8 +74,9 @@ import sys
 
 from . import paths
 from .state import ZH
-from .regimes import (LAMBDA_RANGE, REGIME_I_DROP, REGIME_III_SLOPE, collapse_slope,
-                      regime_i_end, regime_iii_start)
+from .regimes import (LAMBDA_RANGE, REGIME_I_DROP, REGIME_I_RELATIVE_DROP, REGIME_III_SLOPE,
+                      collapse_slope, lambda_steepest_decade, regime_i_end,
+                      regime_i_end_relative, regime_iii_start)
 
 
 # quantities of the state table aggregated per state
@@ -184,11 +191,14 @@ def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
     e_first = number(rows[0], "e") if rows else None
     lam = collapse_slope(rows, *fit)
+    lam_steepest, steepest_lo, steepest_hi = lambda_steepest_decade(rows) or (None,) * 3
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
             "steps": int(steps), "preparation_steps": prep_steps, "wall_s": wall,
             "e_prepared": e_prep, "z_c_prepared": zc_prep, "e_first": e_first,
             "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
-            "lambda": lam, "P_star_regime_I_end": regime_i_end(rows),
+            "lambda": lam, "lambda_steepest": lam_steepest, "P_star_steepest_lo": steepest_lo,
+            "P_star_steepest_hi": steepest_hi, "P_star_regime_I_end": regime_i_end(rows),
+            "P_star_regime_I_end_relative": regime_i_end_relative(rows),
             "P_star_regime_III_start": regime_iii_start(rows, lam)}
 
 
@@ -234,19 +244,35 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
              f"{len(runs)} specimens (seeds {', '.join(map(str, sorted(runs)))}); means over "
              "the specimens in equilibrium at each state ± one standard error "
              "(sd/sqrt(n_eq)).", ""]
-    for label, key in (("e of the prepared specimen", "e_prepared"),
-                       ("z_c of the prepared specimen", "z_c_prepared"),
-                       ("e at the first state", "e_first"),
-                       ("loss of e at the first state (prepared - first)", "first_step_loss"),
-                       (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)", "lambda"),
-                       (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first state)",
-                        "P_star_regime_I_end"),
-                       (f"start of Regime III (P*, local slope below {REGIME_III_SLOPE:g} "
-                        "lambda after the collapse)", "P_star_regime_III_start"),
-                       ("steps of the preparation", "preparation_steps"),
-                       ("steps of the stages", "steps"),
-                       ("wall time of the stages per specimen (s)", "wall_s")):
-        values = [p[key] for p in per if p[key] is not None]
+    def column(key):
+        return [p[key] for p in per if p[key] is not None]
+
+    excess = [p["lambda_steepest"] - p["lambda"] for p in per
+              if None not in (p["lambda_steepest"], p["lambda"])]
+    decades = [(p["P_star_steepest_lo"], p["P_star_steepest_hi"]) for p in per
+               if p["lambda_steepest"] is not None]
+    windows = ", ".join(f"{lo:.4g} <= P* <= {hi:.4g} in {decades.count((lo, hi))}"
+                        for lo, hi in sorted(set(decades))) or "none"
+    for label, values in (("e of the prepared specimen", column("e_prepared")),
+                          ("z_c of the prepared specimen", column("z_c_prepared")),
+                          ("e at the first state", column("e_first")),
+                          ("loss of e at the first state (prepared - first)",
+                           column("first_step_loss")),
+                          (f"lambda ({fit[0]:g} <= P* <= {fit[1]:g}, loading, natural log)",
+                           column("lambda")),
+                          (f"lambda over the steepest decade of the loading (windows: "
+                           f"{windows})", column("lambda_steepest")),
+                          ("lambda over the steepest decade - lambda", excess),
+                          (f"end of Regime I (P*, e within {REGIME_I_DROP:g} of the first "
+                           "state)", column("P_star_regime_I_end")),
+                          (f"end of Regime I (P*, e within {100 * REGIME_I_RELATIVE_DROP:g} % "
+                           "of the total collapse below the first state)",
+                           column("P_star_regime_I_end_relative")),
+                          (f"start of Regime III (P*, local slope below {REGIME_III_SLOPE:g} "
+                           "lambda after the collapse)", column("P_star_regime_III_start")),
+                          ("steps of the preparation", column("preparation_steps")),
+                          ("steps of the stages", column("steps")),
+                          ("wall time of the stages per specimen (s)", column("wall_s"))):
         m, _, se = mean_sd_se(values)
         lines.append(f"- {label}: {_pm(m, se)} ({len(values)} specimens)")
     lines += ["", "| state | branch | P* | n_eq/n | e | z_c | z_d | z_+ | z_- |",

@@ -614,6 +614,7 @@ class Study:
         states = wa.read_states(table)
         made = [wetgran_plots.compression(states, outdir), wetgran_plots.coordination(states, outdir)]
         made += [getattr(wetgran_plots, name)(states, outdir) for name in self.sample.mode.figures]
+        fit = None
         if self.args.fit:
             lo, hi = self.args.fit
             m = states.branch_mask("loading")
@@ -623,6 +624,21 @@ class Study:
                 made.append(os.path.join(outdir, "lambda_fit.png"))
                 self.say(f"lambda = {fit['lambda']:.4g} over {lo:g} <= P* <= {hi:g} (loading, "
                          f"{fit['n']} states, e_ref = {fit['e_ref']:.4g} at P* = {fit['pref']:g})")
+        with open(table, newline="") as f:
+            rows = list(csv.DictReader(f))
+        steepest = regimes.lambda_steepest_decade(rows)
+        if steepest:
+            lam, lo, hi = steepest
+            versus = f", {lam - fit['lambda']:+.4g} against the fit range" if fit else ""
+            self.say(f"lambda = {lam:.4g} over the steepest decade {lo:g} <= P* <= {hi:g} "
+                     f"(loading{versus})")
+        end = regimes.regime_i_end(rows)
+        if end is not None:
+            relative = regimes.regime_i_end_relative(rows)
+            shown = "-" if relative is None else f"{relative:g}"
+            self.say(f"end of Regime I: P* = {end:g} (e within {regimes.REGIME_I_DROP:g} of the "
+                     f"first state), {shown} (within "
+                     f"{100 * regimes.REGIME_I_RELATIVE_DROP:g} % of the total collapse)")
         return made
 
     def run(self):

@@ -3,9 +3,10 @@
 standard deviation, standard error over the members in equilibrium) and the paired
 comparison of two ensembles, state by state and at equal measured mean stress (lines in
 log sigma_m* whose difference is known), against values computed here with numpy from the
-per-specimen tables; lambda and the end of Regime I of a member against a fit done here;
-bad ensembles. With WETGRAN_LMP (build/lmp): an ensemble of 3 short 32-grain specimens
-(2 at a time) whose ensemble.csv equals the aggregation of its members' tables, resumed
+per-specimen tables; lambda, the steepest decade and the end of Regime I (absolute and
+relative rules) of a member against fits done here with numpy and of curves whose answer is
+known in closed form; bad ensembles. With WETGRAN_LMP (build/lmp): an ensemble of 3 short
+32-grain specimens (2 at a time) whose ensemble.csv equals the aggregation of its members' tables, resumed
 after a kill with the same table as an uninterrupted run; the Soulie law selected for a
 polydisperse sample (the pair coefficients of its preparation and first stage, the
 echoed pair_coeff lines); a stage with no background damping at all that reaches the four
@@ -148,6 +149,120 @@ class Aggregate(unittest.TestCase):
         self.assertAlmostEqual(lam, 0.65 / math.log(10), places=12)
         self.assertEqual(regimes.regime_iii_start(rows, lam), 1.0)
         self.assertIsNone(regimes.regime_iii_start(rows[:3], lam))
+
+    def test_steepest_decade_of_a_known_curve(self):
+        # on the grid P* = 10^(k/4) from 1e-3 to 100, e piecewise linear in ln P*: slope 0.05
+        # below P* = 0.1, 0.4 from 0.1 to 1, 0.1 above: the one decade whose 5 states lie on
+        # the line of slope 0.4 is the steepest (every other window mixes in a gentler part)
+        def e_of(p):
+            x = math.log(p)
+            return (2.3 - 0.05 * (min(x, math.log(0.1)) - math.log(1e-3))
+                    - 0.4 * (min(max(x, math.log(0.1)), 0.0) - math.log(0.1))
+                    - 0.1 * max(x, 0.0))
+        grid = [float(f"{10 ** (k / 4):.10g}") for k in range(-12, 9)]
+        rows = [{"branch": "loading", "P_star": p, "e": e_of(p)} for p in grid]
+        # the unloading branch and a reload (loading states below the largest P*) take no
+        # part: a window does not run across the drop of P* back to the reload
+        rows += [{"branch": "unloading", "P_star": p, "e": 0.5} for p in grid[-2::-1]]
+        rows += [{"branch": "loading", "P_star": p, "e": 0.5 - p} for p in grid[:5]]
+        lam, lo, hi = regimes.lambda_steepest_decade(rows)
+        self.assertAlmostEqual(lam, 0.4, places=12)
+        self.assertEqual((lo, hi), (0.1, 1.0))
+        # the thesis' interval 0.04 <= P* <= 2 mixes in the gentler parts
+        self.assertLess(regimes.collapse_slope(rows[:len(grid)], *regimes.LAMBDA_RANGE), 0.4)
+        # less than a decade of loading states: no window
+        self.assertIsNone(regimes.lambda_steepest_decade(rows[:4]))
+
+    def test_steepest_decade_of_a_curved_collapse(self):
+        # e falls along a logistic curve in ln P*: every window of 5 consecutive grid states
+        # fitted here with numpy, the largest slope and its window expected
+        grid = [float(f"{10 ** (k / 4):.10g}") for k in range(-12, 9)]
+        e = [2.3 - 1.4 / (1 + math.exp(-(math.log(p) - math.log(0.3)) / 0.9)) for p in grid]
+        rows = [{"branch": "loading", "P_star": p, "e": y} for p, y in zip(grid, e)]
+        slopes = [-np.polyfit(np.log(grid[k:k + 5]), e[k:k + 5], 1)[0]
+                  for k in range(len(grid) - 4)]
+        k = int(np.argmax(slopes))
+        lam, lo, hi = regimes.lambda_steepest_decade(rows)
+        self.assertAlmostEqual(lam, slopes[k], places=10)
+        self.assertEqual((lo, hi), (grid[k], grid[k + 4]))
+        # a curved collapse: steeper than the fit over the thesis' interval
+        self.assertGreater(lam, regimes.collapse_slope(rows, *regimes.LAMBDA_RANGE))
+
+    def test_relative_end_of_regime_i(self):
+        # e = 2.30, 2.27, 2.22, 1.60, 0.95, 0.90 on loading at P* = 1e-3 ... 100, then an
+        # unloading state at e = 1.90: the total collapse is 2.30 - 0.90 = 1.40 (to the
+        # largest loading P*, not to the last state), 5 % of it 0.07: e first falls below
+        # 2.23 at P* = 0.1, so Regime I ends at 0.01; with 10 % (0.14, below 2.16) at 0.1;
+        # the absolute rule (below 2.28) ends it at 1e-3
+        rows = [{"branch": "loading", "P_star": p, "e": e}
+                for p, e in zip([1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0],
+                                [2.30, 2.27, 2.22, 1.60, 0.95, 0.90])]
+        rows.append({"branch": "unloading", "P_star": 10.0, "e": 1.90})
+        self.assertEqual(regimes.REGIME_I_RELATIVE_DROP, 0.05)
+        self.assertEqual(regimes.regime_i_end_relative(rows), 0.01)
+        self.assertEqual(regimes.regime_i_end_relative(rows, fraction=0.1), 0.1)
+        self.assertEqual(regimes.regime_i_end(rows), 1e-3)
+        # no collapse (e does not fall to the largest loading P*), no loading state: None
+        flat = [dict(r, e=2.3) for r in rows]
+        self.assertIsNone(regimes.regime_i_end_relative(flat))
+        self.assertIsNone(regimes.regime_i_end_relative(rows[-1:]))
+
+    def test_member_steepest_decade_and_relative_regime_i(self):
+        # members loaded on the grid 1e-3 ... 10 (4 states a decade) along logistic curves
+        # of different centres, then unloaded; members.csv against numpy fits done here
+        grid = [float(f"{10 ** (k / 4):.10g}") for k in range(-12, 5)]
+        rng = random.Random(11)
+        expect = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for seed, centre in ((1, 0.1), (2, 0.3), (3, 0.3), (4, 1.0)):
+                e = [2.3 - 1.4 / (1 + math.exp(-(math.log(p / centre)) / 0.9))
+                     + rng.gauss(0, 0.005) for p in grid]
+                rows = [{"state": k + 1, "branch": "loading", "P_star": p, "e": y,
+                         "equilibrium": 1, "steps": 1000}
+                        for k, (p, y) in enumerate(zip(grid, e))]
+                rows += [{"state": len(grid) + k + 1, "branch": "unloading", "P_star": p,
+                          "e": e[-1] + 0.01 * k, "equilibrium": 1, "steps": 1000}
+                         for k, p in enumerate(grid[-2::-4])]
+                write_member(tmp, seed, rows, 2.31)
+                slopes = [-np.polyfit(np.log(grid[k:k + 5]), e[k:k + 5], 1)[0]
+                          for k in range(len(grid) - 4)]
+                k = int(np.argmax(slopes))
+                use = [(p, y) for p, y in zip(grid, e) if 0.04 <= p <= 2]
+                lam = -np.polyfit(np.log([p for p, _ in use]), [y for _, y in use], 1)[0]
+                threshold = e[0] - regimes.REGIME_I_RELATIVE_DROP * (e[0] - e[-1])
+                below = int(np.argmax(np.array(e) < threshold))
+                expect[seed] = (slopes[k], grid[k], grid[k + 4], lam, grid[below - 1])
+            we.aggregate(tmp, figures=False)
+            with open(os.path.join(tmp, "members.csv"), newline="") as f:
+                members = list(csv.DictReader(f))
+            with open(os.path.join(tmp, "summary.md")) as f:
+                summary = f.read()
+        self.assertEqual([int(m["seed"]) for m in members], [1, 2, 3, 4])
+        for m in members:
+            steepest, lo, hi, lam, end = expect[int(m["seed"])]
+            self.assertAlmostEqual(float(m["lambda_steepest"]), steepest, places=10)
+            self.assertEqual((float(m["P_star_steepest_lo"]), float(m["P_star_steepest_hi"])),
+                             (lo, hi))
+            self.assertAlmostEqual(float(m["lambda"]), lam, places=10)
+            self.assertEqual(float(m["P_star_regime_I_end_relative"]), end)
+        excess = np.array([expect[s][0] - expect[s][3] for s in sorted(expect)])
+        self.assertTrue((excess > 0).all())
+        self.assertIn("- lambda over the steepest decade - lambda: "
+                      f"{excess.mean():.4f} ± {excess.std(ddof=1) / 2:.4f} (4 specimens)",
+                      summary)
+        # centres 0.1, 0.3, 0.3, 1: three windows, the middle one twice
+        self.assertEqual(len({expect[s][1] for s in expect}), 3)
+        steepest = np.array([expect[s][0] for s in sorted(expect)])
+        self.assertIn("- lambda over the steepest decade of the loading (windows: "
+                      f"{expect[1][1]:.4g} <= P* <= {expect[1][2]:.4g} in 1, "
+                      f"{expect[2][1]:.4g} <= P* <= {expect[2][2]:.4g} in 2, "
+                      f"{expect[4][1]:.4g} <= P* <= {expect[4][2]:.4g} in 1): "
+                      f"{steepest.mean():.4f} ± {steepest.std(ddof=1) / 2:.4f} (4 specimens)",
+                      summary)
+        relative = np.array([expect[s][4] for s in sorted(expect)])
+        self.assertIn("- end of Regime I (P*, e within 5 % of the total collapse below the "
+                      f"first state): {relative.mean():.4f} ± {relative.std(ddof=1) / 2:.4f}",
+                      summary)
 
     def test_unfinished_member(self):
         # a member that is still running contributes the states it has
