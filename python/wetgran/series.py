@@ -16,10 +16,17 @@ drawn:
   the lateral stress, -sigma_22^d/sigma_22, -sigma_22^cap/sigma_22, -sigma_22^T/sigma_22,
   against sigma_1* of the oedometric samples, loading and unloading (mean and standard
   error over the specimens; the first two as absolute values on a log axis);
-* ``pnc``: P(N_c), the fraction of grains with N_c contacts, at the first state (P* =
-  pmin, loading): mean over the specimens and its standard error;
-* ``forces``: the probability density of F_N/F_0 of the contacts at P* = 1e-2 and at the
-  largest P* (loading), mean over the specimens;
+* ``pnc``: P(N_c), the fraction of grains with N_c contacts (pairs with gap <= 0 in the
+  pairs dump), at P* = 1e-3, 1e-1 and 10 (loading; sigma_1* for the oedometric samples;
+  the states a run dumped), one panel per state: mean over the specimens and its standard
+  error (thesis Figs. 3.18, 3.23, 3.28, 3.39);
+* ``forces``, ``forces-mean``: the probability densities of F_N/F_0, and of F_N/<F_N>
+  (<F_N> of the contacts of the state; log axis), of the compressive contacts (F_N > 0),
+  the tensile contacts (F_N < 0) and the distant bridges, at P* = 1e-3, 1e-2, 1e-1, 1, 10
+  and the largest P* (loading, the states a run dumped), one panel per state: mean over
+  the specimens of each sample; each kind's density integrates to its fraction of the
+  interactions (contacts and distant bridges) of the state (thesis Figs. 3.14, 3.24, 3.29,
+  3.40, 3.42, 4.12);
 * ``slices`` (agitation series): the contact network of specimen 1 of each sample at the
   first state side by side (tools/wetgran_slices.py);
 * ``series.csv``: one row per sample: parameter value, specimens, and mean and standard
@@ -36,6 +43,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 from . import ensemble as we
 from . import paths
@@ -43,8 +51,21 @@ from .names import parse_name
 
 DPI = 90
 BRANCH_STYLE = {"loading": "-", "unloading": "--"}
-FORCE_BINS = 24          # bins of the F_N/F_0 densities
-FORCE_STATES = (1e-2, None)   # P* of the force densities (None: the largest P*)
+FORCE_BINS = 40          # bins of the F_N densities
+# the loading states of the F_N densities besides the largest P* of each run (thesis Figs.
+# 3.29, 3.40 at P* = 1e-3; 3.24, 3.42 at 1e-2; 3.14, 4.12 at several P*) and those of P(N_c)
+# (Figs. 3.18, 3.23, 3.28, 3.39), a subset: the states the campaign dumps (pmin and
+# campaign.DUMPED_STATES)
+FORCE_STATES = (1e-3, 1e-2, 1e-1, 1.0, 10.0)
+PNC_STATES = (1e-3, 1e-1, 10.0)
+# the kinds of interaction of the F_N densities: line style, label
+FORCE_KINDS = {"compressive": ("-", "compressive contacts ($F_N > 0$)"),
+               "tensile": ("--", "tensile contacts ($F_N < 0$)"),
+               "distant": (":", "distant bridges")}
+# the F_N densities: figure name -> (unit of F_N: F_0 or <F_N> of the contacts, axis label)
+FORCE_SCALES = {"forces": ("f0", "$F_N/F_0$"),
+                "forces-mean": ("mean", r"$F_N/\langle F_N\rangle_c$ ($_c$: of the contacts)")}
+STRESS_LABEL = {"P*": "$P^*$", "sigma_1*": r"$\sigma_1^*$"}   # modes.LoadingMode.stress
 LOG_PARAMETERS = ("v0", "vm", "mur")   # parameters drawn on a log axis
 SERIES_COLUMNS = ("e_prepared", "first_step_loss", "P_star_regime_I_end", "lambda")
 # the series parameter: its label and the Sample attribute (wetgran_study) that gives it
@@ -92,18 +113,51 @@ def _dump_pair(folder, state):
     return (g, p) if os.path.exists(g) and os.path.exists(p) else None
 
 
-def contacts_per_grain(grains_path, pairs_path):
-    """N_c of every grain of a state: its pairs with gap <= 0 in the pairs dump."""
+def state_pairs(grains_path, pairs_path):
+    """One recorded state from its dumps: n_c, the contacts (pairs with gap <= 0 in the
+    pairs dump) of every grain; fn, the F_N of its pairs of each kind of FORCE_KINDS;
+    pairs, the number of its interactions (contacts and distant bridges); mean_fn, <F_N>
+    of its contacts (nan without contacts)."""
     from . import slices as wsl
     gs, ps = wsl.read_dump(grains_path), wsl.read_dump(pairs_path)
     ids = wsl.grains_from_dump(gs, grains_path)[0]
-    id1, id2, fn, gap, _ = wsl.pairs_from_dump(ps, pairs_path)
+    id1, id2, fn, gap, bridge = wsl.pairs_from_dump(ps, pairs_path)
     touch = gap <= 0
     index = {int(i): k for k, i in enumerate(ids)}
     count = np.zeros(len(ids), dtype=np.int64)
     for i in np.concatenate([id1[touch], id2[touch]]):
         count[index[int(i)]] += 1
-    return count, fn[touch]
+    # F_N of the pairs dump is pair wetgran's single() p1, the total normal force F_Ne +
+    # F_cap, positive when repulsive (doc/compute_wetgran_contacts.rst): a compressive
+    # contact has F_N > 0, a tensile one F_N < 0 (a zero-force contact, F_N = 0, is an
+    # interaction of no kind drawn). The campaign's dumps keep the interacting pairs only
+    # (study.filter_pairs), a dump of every pair within the cutoff (wetgran_slices.py
+    # restart) also distant ones without a bridge: a distant bridge has gap > 0, bridge 1.
+    distant = ~touch & (bridge > 0.5)
+    kinds = {"compressive": touch & (fn > 0), "tensile": touch & (fn < 0), "distant": distant}
+    return {"n_c": count, "fn": {k: fn[sel] for k, sel in kinds.items()},
+            "pairs": int(touch.sum() + distant.sum()),
+            "mean_fn": float(fn[touch].mean()) if touch.any() else math.nan}
+
+
+def run_states(folder, p_stars):
+    """The dumped loading states of one run: F_0 (scales.csv; None without such states)
+    and {P*: state_pairs} of its states at P_STARS (keyed as given) and at its largest P*
+    (keyed by that P*), those the run recorded with both dumps. P* is the prescribed
+    stress of states.csv: sigma_1* for the oedometric runs."""
+    table = [r for r in we.read_rows(os.path.join(folder, "states.csv"))
+             if r["branch"] == "loading"]
+    largest = max((float(r["P_star"]) for r in table), default=None)
+    found = {}
+    for r in table:
+        p = float(r["P_star"])
+        key = next((q for q in p_stars if abs(p / q - 1) < 1e-6),
+                   p if p == largest else None)
+        pair = _dump_pair(folder, int(r["state"])) if key is not None else None
+        if pair:
+            found[key] = state_pairs(*pair)
+    f0 = float(we.read_rows(os.path.join(folder, "scales.csv"))[0]["F0"]) if found else None
+    return f0, found
 
 
 def _mean_se(stack):
@@ -287,63 +341,133 @@ def lateral(out, series, outdir):
                                    "se"], rows)
 
 
-def distributions(out, campaign, series, outdir):
-    """P(N_c) at the first state and the F_N/F_0 densities (mean over the specimens)."""
-    pmin = float(campaign.options.get("pmin", 1e-3))
-    pnc_rows, force_rows = [], []
-    fig_p, ax_p = plt.subplots(figsize=(4.8, 3.6))
-    fig_f, axes_f = plt.subplots(1, len(FORCE_STATES), figsize=(9.6, 3.6), squeeze=False)
-    width = 0.8 / len(series["samples"])
-    for c, sample in enumerate(series["samples"]):
-        dirs = member_dirs(out, sample, campaign.seeds)
-        hists = []
-        for d in dirs:
-            state = state_number(d, pmin)
-            pair = _dump_pair(d, state) if state else None
-            if pair:
-                nc, _ = contacts_per_grain(*pair)
-                hists.append(nc)
-        if hists:
-            top = max(int(h.max()) for h in hists)
-            p = [np.bincount(h, minlength=top + 1) / len(h) for h in hists]
-            mean, se = _mean_se(p)
-            k = np.arange(top + 1)
-            ax_p.bar(k - 0.4 + (c + 0.5) * width, mean, width=width,
-                     yerr=None if np.isnan(se).all() else se, capsize=1, color=f"C{c}",
-                     label=_label(sample, series["parameter"]))
-            pnc_rows += [(sample, int(ki), mi, si) for ki, mi, si in zip(k, mean, se)]
-        for ax, p_star in zip(axes_f[0], FORCE_STATES):
-            values = []
-            for d in dirs:
-                state = state_number(d, p_star)
-                pair = _dump_pair(d, state) if state else None
-                if pair:
-                    f0 = float(we.read_rows(os.path.join(d, "scales.csv"))[0]["F0"])
-                    values.append(contacts_per_grain(*pair)[1] / f0)
-            if not values or not any(len(v) for v in values):
+def _state_title(p_star, samples):
+    """The panel title of a state: the prescribed stress of the samples' modes at P*."""
+    names = sorted({STRESS_LABEL[parse_name(x).mode.stress] for x in samples})
+    largest = "" if p_star in FORCE_STATES else " (largest)"
+    return f"{' or '.join(names)} = {p_star:g}{largest}"
+
+
+def _panels(count):
+    """A grid of COUNT panels (at least one), at most three a row; the spare ones hidden."""
+    columns = min(3, max(1, count))
+    rows = max(1, math.ceil(count / columns))
+    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows + 0.4),
+                             squeeze=False)
+    for ax in axes.flat[max(1, count):]:
+        ax.set_visible(False)
+    return fig, axes.flat[:max(1, count)]
+
+
+def pnc(series, runs, outdir):
+    """P(N_c), the fraction of the grains with N_c contacts, at the states of PNC_STATES
+    that the runs dumped, one panel each: mean over the specimens with error bars of one
+    standard error (thesis Figs. 3.18, 3.23, 3.28, 3.39)."""
+    samples = series["samples"]
+    drawn = [p for p in PNC_STATES if any(p in found for x in samples for _, found in runs[x])]
+    fig, axes = _panels(len(drawn))
+    width = 0.8 / len(samples)
+    rows = []
+    for ax, p_star in zip(axes, drawn):
+        for c, sample in enumerate(samples):
+            counts = [found[p_star]["n_c"] for _, found in runs[sample] if p_star in found]
+            if not counts:
                 continue
-            lo = min(v.min() for v in values if len(v))
-            hi = max(v.max() for v in values if len(v))
-            edges = np.linspace(lo, hi if hi > lo else lo + 1, FORCE_BINS + 1)
-            dens = [np.histogram(v, bins=edges, density=True)[0] for v in values if len(v)]
-            mean, se = _mean_se(dens)
+            top = max(int(n.max()) for n in counts)
+            mean, se = _mean_se([np.bincount(n, minlength=top + 1) / len(n) for n in counts])
+            k = np.arange(top + 1)
+            ax.bar(k - 0.4 + (c + 0.5) * width, mean, width=width,
+                   yerr=None if np.isnan(se).all() else se, capsize=1, color=f"C{c}",
+                   label=_label(sample, series["parameter"]))
+            rows += [(sample, p_star, int(ki), mi, si) for ki, mi, si in zip(k, mean, se)]
+        ax.set_title(_state_title(p_star, samples), fontsize="medium")
+    for ax in axes:
+        ax.set_xlabel(r"contacts per grain $N_c$")
+        ax.set_ylabel(r"$P(N_c)$")
+    if rows:
+        axes[0].legend(frameon=False, fontsize="x-small")
+    fig.suptitle(series["title"], fontsize="medium")
+    _save(fig, outdir, "pnc", ["sample", "P_star", "N_c", "P_mean", "P_se"], rows)
+
+
+def kind_densities(specimens, scale):
+    """The F_N densities by kind of the specimens [(F_0, state_pairs)] of one sample at one
+    state, F_N over F_0 (SCALE f0) or over the <F_N> of the state's contacts (mean), on
+    FORCE_BINS common bins from the smallest to the largest value: each specimen's density
+    of a kind is (its pairs of the kind in the bin) / (its interactions x bin width), so
+    that it integrates to the kind's fraction of the interactions. Returns the edges and
+    per kind the mean and standard error of the densities over the specimens, the mean
+    number of pairs of the kind and the mean fraction; None without a pair to draw."""
+    scaled = []
+    for f0, state in specimens:
+        unit = f0 if scale == "f0" else state["mean_fn"]
+        # (<F_N> <= 0 or nan: no scale, as for compute wetgran/contacts' forces mean)
+        if unit > 0 and state["pairs"]:
+            scaled.append(({k: v / unit for k, v in state["fn"].items()}, state["pairs"]))
+    if not scaled:
+        return None
+    values = np.concatenate([v for fn, _ in scaled for v in fn.values()])
+    if not values.size:
+        return None
+    lo, hi = values.min(), values.max()
+    edges = np.linspace(lo, hi if hi > lo else lo + 1, FORCE_BINS + 1)
+    width = edges[1] - edges[0]
+    kinds = {}
+    for kind in FORCE_KINDS:
+        dens = [np.histogram(fn[kind], bins=edges)[0] / (pairs * width) for fn, pairs in scaled]
+        mean, se = _mean_se(dens)
+        kinds[kind] = (mean, se, np.mean([len(fn[kind]) for fn, _ in scaled]),
+                       np.mean([len(fn[kind]) / pairs for fn, pairs in scaled]))
+    return edges, kinds, len(scaled)
+
+
+def forces(series, runs, outdir, name, scale):
+    """Densities of F_N over the unit of SCALE (FORCE_SCALES) by kind of interaction at
+    every dumped state of FORCE_STATES and the largest P*, one panel per state: samples
+    as colours, kinds as line styles, the mean over the specimens; each kind's density
+    integrates to its fraction of the interactions of the state (kind_densities)."""
+    samples = series["samples"]
+    drawn = sorted({p for x in samples for _, found in runs[x] for p in found})
+    fig, axes = _panels(len(drawn))
+    rows = []
+    for ax, p_star in zip(axes, drawn):
+        for c, sample in enumerate(samples):
+            got = kind_densities([(f0, found[p_star]) for f0, found in runs[sample]
+                                  if p_star in found], scale)
+            if got is None:
+                continue
+            edges, kinds, specimens = got
             mid = 0.5 * (edges[1:] + edges[:-1])
-            ax.plot(mid, mean, drawstyle="steps-mid", color=f"C{c}",
-                    label=_label(sample, series["parameter"]))
-            where = f"{p_star:g}" if p_star else "largest"
-            force_rows += [(sample, where, fi, mi, si) for fi, mi, si in zip(mid, mean, se)]
-    ax_p.set_xlabel(r"contacts per grain $N_c$")
-    ax_p.set_ylabel(r"$P(N_c)$")
-    ax_p.set_title(f"$P^* = {pmin:g}$", fontsize="medium")
-    ax_p.legend(frameon=False, fontsize="x-small")
-    _save(fig_p, outdir, "pnc", ["sample", "N_c", "P_mean", "P_se"], pnc_rows)
-    for ax, p_star in zip(axes_f[0], FORCE_STATES):
-        ax.set_xlabel(r"$F_N/F_0$ (contacts)")
+            for kind, (mean, se, count, fraction) in kinds.items():
+                ax.plot(mid, mean, drawstyle="steps-mid", color=f"C{c}",
+                        linestyle=FORCE_KINDS[kind][0])
+                rows += [(sample, p_star, kind, specimens, count, fraction, lo, hi, mi, si)
+                         for lo, hi, mi, si in zip(edges[:-1], edges[1:], mean, se)]
+        ax.set_title(_state_title(p_star, samples), fontsize="medium")
+    for ax in axes:
+        ax.set_xlabel(FORCE_SCALES[name][1])
         ax.set_ylabel("probability density")
-        ax.set_title(f"$P^* = {p_star:g}$" if p_star else "largest $P^*$", fontsize="medium")
-    axes_f[0][0].legend(frameon=False, fontsize="x-small")
-    _save(fig_f, outdir, "forces", ["sample", "P_star", "F_over_F0", "density_mean",
-                                    "density_se"], force_rows)
+        if scale == "mean" and rows:      # the exponential-like tail (Figs. 3.14(b), 3.15)
+            ax.set_yscale("log")
+    handles = [Line2D([], [], color=f"C{c}", label=_label(x, series["parameter"]))
+               for c, x in enumerate(samples)]
+    handles += [Line2D([], [], color="k", linestyle=style, label=label)
+                for style, label in FORCE_KINDS.values()]
+    axes[0].legend(handles=handles, frameon=False, fontsize="x-small")
+    fig.suptitle(series["title"], fontsize="medium")
+    _save(fig, outdir, name, ["sample", "P_star", "kind", "specimens", "pairs_mean",
+                              "fraction_mean", "bin_lo", "bin_hi", "density_mean",
+                              "density_se"], rows)
+
+
+def distributions(out, campaign, series, outdir):
+    """P(N_c) (pnc) and the F_N densities by kind (forces, forces-mean) from the dumps of
+    the runs of the series' samples."""
+    runs = {x: [run_states(d, FORCE_STATES) for d in member_dirs(out, x, campaign.seeds)]
+            for x in series["samples"]}
+    pnc(series, runs, outdir)
+    for name, (scale, _) in FORCE_SCALES.items():
+        forces(series, runs, outdir, name, scale)
 
 
 def slices(out, campaign, series, outdir):

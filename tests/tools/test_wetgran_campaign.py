@@ -6,18 +6,19 @@ the mode twins that share a preparation, and the estimate counting it once),
 bad campaign files (each refused with a message naming what is wrong), a folder refusing a
 campaign of other settings, Snakemake's dry run listing exactly the expected runs, and the
 series figures drawn from tables written here (means, standard errors, the end of Regime I
-and lambda known by construction).
+and lambda known by construction), P(N_c) and the F_N densities by kind drawn from dumps
+written here at some of their states (equal to counts made here from the dumps' text).
 
 With WETGRAN_LMP (build/lmp): the `smoke` campaign end to end on 2 cores (every run done,
-each sample's ensemble equal to a numpy aggregation of its specimens' tables, P(N_c) equal
-to a count made here from the dumps, a rerun that recomputes nothing; the iso-oedo pair
-sharing one preparation per seed: F30OV1Vm3's stage 0 is F30V1Vm3's byte for byte, LAMMPS
-ran in.prepare 4 times for the 6 runs, and F30OV1Vm3 prepared on its own gives the same
-specimen and table); a campaign killed
-(kill -9 of everything it started) after its first finished run and started again: the
-finished run untouched, the others resumed, the tables equal to those of the uninterrupted
-campaign; a run that fails and a run that hits its step limit: the campaign goes on, lists
-both, and a rerun redoes only the failed run."""
+each sample's ensemble equal to a numpy aggregation of its specimens' tables, P(N_c) and
+the F_N densities by kind equal to counts made here from the dumps, a rerun that
+recomputes nothing; the iso-oedo pair sharing one preparation per seed: F30OV1Vm3's stage 0
+is F30V1Vm3's byte for byte, LAMMPS ran in.prepare 4 times for the 6 runs, and F30OV1Vm3
+prepared on its own gives the same specimen and table); a campaign killed (kill -9 of
+everything it started) after its first finished run and started again: the finished run
+untouched, the others resumed, the tables equal to those of the uninterrupted campaign; a
+run that fails and a run that hits its step limit: the campaign goes on, lists both, and a
+rerun redoes only the failed run."""
 
 import csv
 import json
@@ -302,7 +303,8 @@ class SeriesFigures(unittest.TestCase):
             wsr.ensemble(out, sample)
         wsr.draw(out, campaign, "a")
         folder = os.path.join(out, "series", "a")
-        for name in ("compression", "coordination", "parameters", "pnc", "forces"):
+        for name in ("compression", "coordination", "parameters", "pnc", "forces",
+                     "forces-mean"):
             png_ok(self, os.path.join(folder, f"{name}.png"), 300000)
         drawn = rows(os.path.join(folder, "compression.csv"))
         self.assertEqual(len(drawn), 2 * len(ks))
@@ -326,7 +328,8 @@ class SeriesFigures(unittest.TestCase):
             self.assertAlmostEqual(float(r["P_star_regime_I_end_se"]),
                                    end.std(ddof=1) / math.sqrt(3), places=9)
             self.assertEqual(r["specimens"], "3")
-        self.assertFalse(rows(os.path.join(folder, "pnc.csv")))   # no dumps: nothing drawn
+        for name in ("pnc", "forces", "forces-mean"):     # no dumps: nothing drawn
+            self.assertFalse(rows(os.path.join(folder, f"{name}.csv")), name)
         # the rates of these runs: 1000 steps and 1 s for the preparation and each of the
         # 57 stages of 32 grains, 1 rank: 32000 grain-steps per core-second
         rates = wc.measured_rates(out)
@@ -335,6 +338,42 @@ class SeriesFigures(unittest.TestCase):
         self.assertEqual(list(rates["classes"]), ["Hertz isotropic"])
         total, _ = wc.estimate(campaign, rates)
         self.assertAlmostEqual(total, 6 * 58 * 1000 * 32 / 32000 / 3600)
+
+    def test_distributions_from_dumps_written_here(self):
+        """P(N_c) and the F_N densities by kind at the dumped states of runs written here:
+        dumps at P* = 1e-3, 1e-1, 10 and the largest P* = 100 (none at 1e-2 and 1), with
+        zero-force contacts and distant pairs without a bridge (neither of a kind drawn)."""
+        campaign = wc.load(write_yaml(self.tmp, GOOD.replace("pmax: 0.01", "pmax: 100")))
+        out = os.path.join(self.tmp, "out")
+        wc.claim(campaign, out)
+        loading = [10 ** (k / 4) for k in range(-12, 9)]
+        dumped = {1e-3: 1, 1e-1: 9, 10.0: 17, 100.0: 21}    # P* -> state
+        rng = np.random.default_rng(7)
+        for c, sample in enumerate(campaign.series["a"]["samples"]):
+            for seed in campaign.seeds:
+                d = wc.run_dir(out, sample, seed)
+                os.makedirs(os.path.join(d, "stages"))
+                table = [{"state": n, "branch": "loading", "P_star": f"{p:.10g}",
+                          "sigma1_star": p, "sigma_m_star": p, "e": 2.0, "z_c": 4,
+                          "z_d": 1, "K0": "", "equilibrium": 1, "steps": 1000, "wall_s": 1}
+                         for n, p in enumerate(loading, start=1)]
+                with open(os.path.join(d, "states.csv"), "w", newline="") as f:
+                    w = csv.DictWriter(f, STATE_COLUMNS)
+                    w.writeheader()
+                    w.writerows(table)
+                with open(os.path.join(d, "scales.csv"), "w") as f:
+                    f.write(f"F0,N\n{2.5e-5 * (1 + 0.1 * seed)!r},24\n")
+                for p, n in dumped.items():
+                    write_dumps(os.path.join(d, "stages", f"{n:03d}"), rng, 24 + 4 * c,
+                                40 + 10 * seed, p)
+        folder = os.path.join(self.tmp, "figures")
+        os.makedirs(folder)
+        series = campaign.series["a"]
+        wsr.distributions(out, campaign, series, folder)
+        for name in ("pnc", "forces", "forces-mean"):
+            png_ok(self, os.path.join(folder, f"{name}.png"), 300000)
+        check_distributions(self, folder, out, series["samples"], campaign.seeds,
+                            {1e-3, 1e-1, 10.0}, {1e-3, 1e-1, 10.0, 100.0})
 
 
 @unittest.skipUnless(HAVE_LMP and HAVE_SNAKEMAKE, "needs WETGRAN_LMP and snakemake")
@@ -380,21 +419,16 @@ class SmokeCampaign(unittest.TestCase):
         png_ok(self, os.path.join(self.out, "series", "iso-oedo", "k0.png"), 300000)
 
     def test_pnc_counted_from_the_dumps(self):
-        drawn = rows(os.path.join(self.out, "series", "agitation", "pnc.csv"))
-        for sample in ("F30V1Vm3", "F30V2Vm3"):
-            per = []
-            for k in (1, 2):
-                d = wc.run_dir(self.out, sample, k)
-                first = rows(os.path.join(d, "states.csv"))[0]
-                self.assertEqual(float(first["P_star"]), 1e-3)
-                n_c = count_contacts(os.path.join(d, "stages", "001.grains.dump"),
-                                     os.path.join(d, "stages", "001.pairs.dump"))
-                per.append(np.bincount(n_c, minlength=16)[:16] / len(n_c))
-            mean = np.mean(per, axis=0)
-            got = {int(r["N_c"]): float(r["P_mean"]) for r in drawn if r["sample"] == sample}
-            for n, p in got.items():
-                self.assertAlmostEqual(p, mean[n], places=9)
-            self.assertAlmostEqual(sum(got.values()), 1.0, places=9)
+        # the runs end at P* (sigma_1*) = 1e-2: P(N_c) at 1e-3 only (not 1e-1, 10), the
+        # force densities at 1e-3 and 1e-2 (the largest P*, drawn once)
+        for name in ("agitation", "iso-oedo"):
+            samples = wc.from_folder(self.out).series[name]["samples"]
+            for sample in samples:
+                for k in (1, 2):
+                    first = rows(os.path.join(wc.run_dir(self.out, sample, k), "states.csv"))[0]
+                    self.assertEqual((float(first["P_star"]), first["state"]), (1e-3, "1"))
+            check_distributions(self, os.path.join(self.out, "series", name), self.out,
+                                samples, (1, 2), {1e-3}, {1e-3, 1e-2})
 
     def test_iso_oedo_share_their_preparations(self):
         r = self.result
@@ -520,24 +554,139 @@ class SmokeCampaign(unittest.TestCase):
         self.assertEqual(os.stat(mark).st_mtime_ns, mtime)
 
 
+def write_dumps(base, rng, grains, pairs, p_star):
+    """BASE.grains.dump and BASE.pairs.dump of GRAINS grains (IDs shuffled, not 1..N) and
+    PAIRS random pairs: contacts (a few with F_N = 0), distant pairs with and without a
+    bridge, forces of both signs growing with P* (<F_N> of the contacts positive)."""
+    ids = rng.permutation(np.arange(1, 3 * grains))[:grains] + 100
+    box = "ITEM: BOX BOUNDS pp pp pp\n" + "0 1\n" * 3
+    with open(base + ".grains.dump", "w") as f:
+        f.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{grains}\n{box}"
+                "ITEM: ATOMS id type radius x y z\n")
+        for i in ids:
+            f.write(f"{i} 1 0.05 {rng.random()} {rng.random()} {rng.random()}\n")
+    with open(base + ".pairs.dump", "w") as f:
+        f.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF BONDS\n{pairs}\n{box}"
+                "ITEM: BONDS c_id1 c_id2 c_fn c_gap c_bridge c_fne c_fcap c_ft\n")
+        for n in range(pairs):
+            a, b = rng.choice(ids, 2, replace=False)
+            gap = rng.choice([-1e-7, -1e-9, 1e-8, 2e-6])
+            bridge = int(gap < 0 or rng.random() < 0.6)
+            fn = 0.0 if n % 13 == 0 else 2.5e-5 * (rng.normal(scale=0.5) + 1
+                                                    + math.log10(p_star) / 4)
+            f.write(f"{a} {b} {fn:.6e} {gap:.6e} {bridge} 0 0 0\n")
+
+
+def dump_table(path, item):
+    """The rows of the last ITEM: ITEM block of a dump, as dicts of floats, from its text."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    start = [k for k, l in enumerate(lines) if l.startswith(f"ITEM: {item}")][-1]
+    cols = lines[start].split()[2:]
+    return [dict(zip(cols, map(float, l.split()))) for l in lines[start + 1:] if l.strip()]
+
+
 def count_contacts(grains, pairs):
     """Contacts (gap <= 0) per grain, read here from the text of the two dumps."""
-    with open(grains) as f:
-        lines = f.read().splitlines()
-    start = [k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS")][-1]
-    cols = lines[start].split()[2:]
-    ids = [int(l.split()[cols.index("id")]) for l in lines[start + 1:] if l.strip()]
-    count = dict.fromkeys(ids, 0)
-    with open(pairs) as f:
-        lines = f.read().splitlines()
-    start = [k for k, l in enumerate(lines) if l.startswith("ITEM: BONDS")][-1]
-    cols = lines[start].split()[2:]
-    for l in lines[start + 1:]:
-        w = l.split()
-        if w and float(w[cols.index("c_gap")]) <= 0:
-            count[int(w[cols.index("c_id1")])] += 1
-            count[int(w[cols.index("c_id2")])] += 1
+    count = {int(r["id"]): 0 for r in dump_table(grains, "ATOMS")}
+    for r in dump_table(pairs, "BONDS"):
+        if r["c_gap"] <= 0:
+            count[int(r["c_id1"])] += 1
+            count[int(r["c_id2"])] += 1
     return np.array(list(count.values()))
+
+
+def forces_by_kind(pairs):
+    """F_N of the compressive contacts (gap <= 0, F_N > 0: positive is repulsive), tensile
+    contacts (gap <= 0, F_N < 0) and distant bridges (gap > 0, bridge 1), the number of
+    interactions (contacts, zero-force ones included, and distant bridges) and <F_N> of the
+    contacts, read here from the text of a pairs dump."""
+    table = dump_table(pairs, "BONDS")
+    contacts = [r["c_fn"] for r in table if r["c_gap"] <= 0]
+    kinds = {"compressive": [f for f in contacts if f > 0],
+             "tensile": [f for f in contacts if f < 0],
+             "distant": [r["c_fn"] for r in table if r["c_gap"] > 0 and r["c_bridge"] == 1]}
+    return ({k: np.array(v) for k, v in kinds.items()},
+            len(contacts) + len(kinds["distant"]), np.mean(contacts))
+
+
+def dumps_at(folder, p_star):
+    """The grains and pairs dumps of the run's loading state at P_STAR, None without."""
+    for r in rows(os.path.join(folder, "states.csv")):
+        if r["branch"] == "loading" and abs(float(r["P_star"]) / p_star - 1) < 1e-6:
+            base = os.path.join(folder, "stages", f"{int(r['state']):03d}")
+            if os.path.exists(base + ".pairs.dump"):
+                return base + ".grains.dump", base + ".pairs.dump"
+    return None
+
+
+def check_distributions(test, folder, out, samples, seeds, pnc_states, force_states):
+    """pnc.csv, forces.csv and forces-mean.csv of the series figures in FOLDER against
+    P(N_c) and the F_N densities by kind computed here from the dumps of the runs of OUT:
+    the states drawn, P(N_c) and its standard error at each state, per kind the mean number
+    of pairs and fraction of the interactions (the integral of its density), the bins and
+    the mean density and its standard error in each bin."""
+    pnc = rows(os.path.join(folder, "pnc.csv"))
+    test.assertEqual({float(r["P_star"]) for r in pnc}, pnc_states)
+    for name in ("forces", "forces-mean"):
+        test.assertEqual({float(r["P_star"]) for r in rows(os.path.join(folder, f"{name}.csv"))},
+                         force_states, name)
+    for sample in samples:
+        runs = [wc.run_dir(out, sample, k) for k in seeds]
+        f0 = [float(rows(os.path.join(d, "scales.csv"))[0]["F0"]) for d in runs]
+        for p in pnc_states:
+            n_c = [count_contacts(*dumps_at(d, p)) for d in runs]
+            per = np.array([np.bincount(n, minlength=32)[:32] / len(n) for n in n_c])
+            got = [r for r in pnc if r["sample"] == sample and float(r["P_star"]) == p]
+            test.assertEqual(len(got), max(n.max() for n in n_c) + 1)
+            for r in got:
+                n = int(r["N_c"])
+                test.assertAlmostEqual(float(r["P_mean"]), per[:, n].mean(), places=9)
+                test.assertAlmostEqual(float(r["P_se"]), per[:, n].std(ddof=1)
+                                       / math.sqrt(len(runs)), places=9)
+            test.assertAlmostEqual(sum(float(r["P_mean"]) for r in got), 1.0, places=9)
+        for p in force_states:
+            specimens = [forces_by_kind(dumps_at(d, p)[1]) for d in runs]
+            for name, scale in (("forces", "f0"), ("forces-mean", "mean")):
+                units = f0 if scale == "f0" else [mean for _, _, mean in specimens]
+                check_force_densities(test, [r for r in rows(os.path.join(
+                    folder, f"{name}.csv")) if r["sample"] == sample and float(r["P_star"]) == p],
+                    specimens, units, (sample, p, name))
+
+
+def check_force_densities(test, drawn, specimens, units, where):
+    """The rows of one sample and state of a forces table against the specimens'
+    forces_by_kind: F_N / unit binned here on wetgran.series' FORCE_BINS bins from the
+    smallest to the largest value of the sample."""
+    scaled = [{k: v / u for k, v in kinds.items()} for (kinds, _, _), u in zip(specimens, units)]
+    values = np.concatenate([v for kinds in scaled for v in kinds.values()])
+    edges = np.linspace(values.min(), values.max(), wsr.FORCE_BINS + 1)
+    width = edges[1] - edges[0]
+    fractions = 0.0
+    for kind in ("compressive", "tensile", "distant"):
+        got = [r for r in drawn if r["kind"] == kind]
+        test.assertEqual(len(got), wsr.FORCE_BINS, (where, kind))
+        counts = [len(kinds[kind]) for kinds in scaled]
+        fraction = np.mean([len(kinds[kind]) / n for kinds, (_, n, _) in zip(scaled, specimens)])
+        dens = np.array([np.histogram(kinds[kind], bins=edges)[0] / (n * width)
+                         for kinds, (_, n, _) in zip(scaled, specimens)])
+        for r, lo, hi, mean, se in zip(got, edges[:-1], edges[1:], dens.mean(axis=0),
+                                       dens.std(axis=0, ddof=1) / math.sqrt(len(dens))):
+            test.assertEqual(int(r["specimens"]), len(specimens))
+            test.assertAlmostEqual(float(r["pairs_mean"]), np.mean(counts), places=9)
+            test.assertAlmostEqual(float(r["fraction_mean"]), fraction, places=9)
+            for column, value in (("bin_lo", lo), ("bin_hi", hi), ("density_mean", mean),
+                                  ("density_se", se)):
+                test.assertAlmostEqual(float(r[column]) / value if value else float(r[column]),
+                                       1.0 if value else 0.0, places=8, msg=(where, kind, column))
+        # the density of the kind integrates to its fraction of the interactions
+        integral = sum(float(r["density_mean"]) * (float(r["bin_hi"]) - float(r["bin_lo"]))
+                       for r in got)
+        test.assertAlmostEqual(integral, fraction, places=7, msg=(where, kind))
+        fractions += fraction
+    # the kinds leave out the zero-force contacts only
+    zero = np.mean([(n - sum(len(v) for v in kinds.values())) / n for kinds, n, _ in specimens])
+    test.assertAlmostEqual(fractions + zero, 1.0, places=9)
 
 
 if __name__ == "__main__":
