@@ -69,7 +69,7 @@ SERIES_KEYS = ("title", "parameter", "samples")
 CLUSTER_KEYS = ("runtime", "mem_mb", "partition", "account")
 # options of wetgran_study.py that the campaign itself sets for every run
 MANAGED = ("sample", "cells", "N", "np", "seed", "seeds", "jobs", "out", "preset", "fresh",
-           "specimen", "show", "list", "stop_after", "dumps", "no_figures")
+           "specimen", "branch_from", "show", "list", "stop_after", "dumps", "no_figures")
 DEFAULT_CLUSTER = {"runtime": 1440, "mem_mb": 4000}
 DEFAULT_OUT = "campaign-{name}-N{N}"
 PREPARED = "prepared.json"     # in a run folder: its specimen is prepared (rule prepare)

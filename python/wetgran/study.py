@@ -68,6 +68,15 @@ prepared specimen loaded isotropically and oedometrically (thesis 4.2); then eve
 variable of its preparation (in.prepare's, from DIR2/study.json, and the ranks) must be
 those of this study, or it is refused naming the variables that differ.
 
+--branch-from DIR2 takes from the study folder DIR2 (same sample, size, seed and settings)
+the stages this study's program shares with DIR2's: its beginning up to the first stage
+where the two programs part, e.g. the primary curve up to the start of a loop (--loops) or
+of a drying (--dry-at). Those stages are not run again: their rows, logs and dumps are
+copied, and the next stage starts from DIR2's restart of the last shared stage (DIR2 run
+with --keep-restarts -1 keeps one for every stage; otherwise the branch starts from the
+last shared stage that still has one and runs the rest). The table equals that of the same
+command run without --branch-from (all columns but wall_s).
+
 Outputs in DIR (default study-SAMPLE-N<N>):
   states.csv        one row per equilibrium state (columns: examples/study/README.md)
   prepare.csv, scales.csv   the prepared specimen and its scales (F_0, P_unit, V*, ...)
@@ -226,7 +235,7 @@ class Study:
         """The scales of the specimen (F_0, P_unit, <d>, ...): its scales.csv, that of
         --specimen, or, before the preparation, those of its grains on the lattice
         (in.prepare only=scales: the same grains and pair coefficients)."""
-        for folder in (self.out, self.args.specimen):
+        for folder in (self.out, self.args.specimen, self.args.branch_from):
             if folder and os.path.exists(os.path.join(folder, "scales.csv")):
                 with open(os.path.join(folder, "scales.csv")) as f:
                     return next(csv.DictReader(f))
@@ -248,7 +257,8 @@ class Study:
                 "np": a.np, "pmin": a.pmin, "pmax": a.pmax, "loops": [list(x) for x in a.loops],
                 "dry_at": a.dry_at, **settings.manifest(a), "seed": a.seed, "dumps": a.dumps,
                 "vars": dict(sorted(a.var.items())),
-                "specimen": os.path.abspath(a.specimen) if a.specimen else None}
+                "specimen": os.path.abspath(a.specimen) if a.specimen else None,
+                "branch_from": os.path.abspath(a.branch_from) if a.branch_from else None}
 
     def path(self, n, kind):
         return os.path.join(self.stages_dir, f"{n:03d}.{kind}")
@@ -417,7 +427,7 @@ class Study:
             s.name for s in settings.SETTINGS if "in.prepare" in s.scripts]
         missing = [k for k in keys if k not in recorded]
         if missing:
-            raise StudyError(f"--specimen {folder}: its study.json does not record "
+            raise StudyError(f"{folder}: its study.json does not record "
                              f"{', '.join(missing)} (a folder of an older version): cannot "
                              "tell how its specimen was prepared")
         # a setting newer than the folder that in.prepare does not see: any value will do
@@ -429,6 +439,7 @@ class Study:
         a.loops = [tuple(x) for x in recorded["loops"]]
         a.var = dict(recorded["vars"])
         a.out, a.specimen = folder, recorded.get("specimen")
+        a.branch_from = recorded.get("branch_from")
         a.lmp, a.mpirun, a.oversubscribe = paths.default_lmp(), "mpirun", False
         return cls(a, parse_name(recorded["sample"]))
 
@@ -512,6 +523,76 @@ class Study:
                 self.say(f"prepared specimen: that of {other} in {src} (the same "
                          f"preparation, loaded {self.sample.mode.name})")
         return src
+
+    # the settings of a study that its program derives from, or that do not change the
+    # stages it runs: the stages a branch shares with its source are compared one by one
+    BRANCH_FREE = ("pmax", "loops", "dry_at", "dumps", "specimen", "branch_from")
+
+    def check_branch(self, quiet=False):
+        """The study folder --branch-from and the last of its stages to take: (folder, j) with
+        stages 0..j shared with this study's program and j the last of them with a restart
+        in the folder; StudyError when the folder's settings differ from this study's."""
+        src = os.path.abspath(self.args.branch_from)
+        manifest = os.path.join(src, "study.json")
+        if not os.path.exists(manifest):
+            raise StudyError(f"--branch-from {src}: not a study folder (no study.json)")
+        with open(manifest) as f:
+            theirs = {**settings.legacy_values(), **json.load(f)}
+        mine = self.settings()
+        diff = [k for k in sorted(set(mine) | set(theirs))
+                if k not in self.BRANCH_FREE and mine.get(k) != theirs.get(k)]
+        if diff:
+            lines = "\n".join(f"  {k}: {theirs.get(k)!r} there, {mine.get(k)!r} here"
+                               for k in diff)
+            raise StudyError(f"--branch-from {src}: a study with other settings (only the "
+                             f"program, --pmax, --loops, --dry-at, may differ):\n{lines}")
+        other = self.from_manifest(src, theirs)
+        shared = 0        # stages 1..shared: the same stage, E factor included, and run
+        for n, (s, t) in enumerate(zip(self.program, other.program), start=1):
+            if s != t or self.efac[n] != other.efac[n] or not other.completed(n):
+                break
+            shared = n
+        if not (other.completed(0) and os.path.exists(other.path(0, "restart"))):
+            raise StudyError(f"--branch-from {src}: its preparation (stages/000) is not "
+                             "complete")
+        last = max(n for n in range(shared + 1)
+                   if n == 0 or os.path.exists(other.path(n, "restart")))
+        if not quiet:
+            where = "the prepared specimen" if last == 0 else (
+                f"stages 0-{last}, up to P* = {self.program[last - 1]['P_star']:g} "
+                f"({self.program[last - 1]['segment']})")
+            lost = (f"; the programs part after stage {shared}, whose restart {src} no "
+                    "longer keeps (--keep-restarts -1 keeps all): stages "
+                    f"{last + 1}-{shared} run again" if last < shared else "")
+            self.say(f"branch: {where} taken from {src}{lost}")
+        return src, last
+
+    def adopt_branch(self):
+        """Stages 0..j of --branch-from copied (check_branch() first): rows, logs and dumps,
+        the restarts of stages 0 and j (the row of each stage last)."""
+        src, last = self.check_branch()
+        start = time.time()
+        os.makedirs(self.stages_dir, exist_ok=True)
+        copies = [(os.path.join(src, "scales.csv"), os.path.join(self.out, "scales.csv"))]
+        for n in range(last + 1):
+            kinds = ["grains.dump", "pairs.dump", "log"] + (
+                ["restart"] if n in (0, last) else []) + ["row.csv"]
+            copies += [(os.path.join(src, "stages", f"{n:03d}.{k}"), self.path(n, k))
+                       for k in kinds]
+        for source, target in copies:
+            if os.path.exists(source):
+                tmp = f"{target}.tmp{os.getpid()}"
+                shutil.copyfile(source, tmp)
+                os.replace(tmp, target)
+        self.copy_prepare_row()
+        steps = sum(self.row_value(n, "steps") for n in range(1, last + 1))
+        wall = sum(self.row_value(n, "wall_s") for n in range(1, last + 1))
+        self.say(f"branch: {last} stage(s) not run again ({int(steps)} steps, "
+                 f"{_fmt_time(wall)} of their LAMMPS runs); copied in "
+                 f"{time.time() - start:.1f} s")
+        if last:
+            self.write_table()
+        return last
 
     def copy_prepare_row(self):
         src, dst = self.path(0, "row.csv"), os.path.join(self.out, "prepare.csv")
@@ -646,11 +727,15 @@ class Study:
         if a.specimen and not self.completed(0):
             # before the manifest is written: a refused specimen leaves no folder behind
             self.check_specimen(quiet=True)
+        if a.branch_from and not self.completed(0):
+            self.check_branch(quiet=True)
         self.check_manifest()
         total = len(self.program)
         self.say(self.sample.describe())
         self.say(f"N = {4 * a.cells ** 3} grains, {total} stages after the preparation, "
                  f"{a.np} rank(s), output {self.out}")
+        if a.branch_from and not self.completed(0):
+            self.adopt_branch()
         done_now, t0 = 0, time.time()
         walls = []
         last = max([n for n in range(0, total + 1) if self.completed(n)], default=None)
@@ -781,6 +866,8 @@ class Ensemble:
         m.out = paths.member_folder(self.out, seed)
         if self.args.specimen:
             m.specimen = paths.member_folder(os.path.abspath(self.args.specimen), seed)
+        if self.args.branch_from:
+            m.branch_from = paths.member_folder(os.path.abspath(self.args.branch_from), seed)
         return m
 
     def check_manifest(self):
@@ -788,7 +875,7 @@ class Ensemble:
         folder); a different command on the same DIR is an error. More seeds may be added."""
         os.makedirs(self.out, exist_ok=True)
         mine = Study(self.member_args(self.seeds[0]), self.sample).settings()
-        for key in ("seed", "specimen"):
+        for key in ("seed", "specimen", "branch_from"):
             mine.pop(key)
         check_settings(os.path.join(self.out, "ensemble.json"), mine, "an ensemble")
 
@@ -913,6 +1000,11 @@ def parser(prog=PROGS[1]):
                          "same sample, size and seed, e.g. to load it with other settings, or "
                          "of the sample that differs only in the loading mode (F30V1Vm3 for "
                          "F30OV1Vm3), prepared with the same in.prepare variables")
+    ap.add_argument("--branch-from", metavar="DIR",
+                    help="take the stages this study's program shares with the study folder "
+                         "DIR (same sample, size, seed and settings) from DIR instead of "
+                         "running them: a loop or a drying branching off a stored primary "
+                         "curve (DIR run with --keep-restarts -1)")
     ap.add_argument("--no-figures", action="store_true", help="no figures at the end")
     ap.add_argument("--show", action="store_true", help="print the sample and its program")
     ap.add_argument("--list", action="store_true", help="the sample names of SCENES.md 3")
@@ -945,6 +1037,9 @@ def main(argv=None, prog="wetgran_study.py"):
         problem = settings.out_of_range(args)
         if problem:
             raise StudyError(problem)
+        if args.specimen and args.branch_from:
+            raise StudyError("--specimen and --branch-from: give one (a branch takes its "
+                             "source's prepared specimen too)")
         args.var = dict(args.var)
         args.lmp = os.path.abspath(args.lmp)
         seeds = parse_seeds(args.seeds) if args.seeds else None

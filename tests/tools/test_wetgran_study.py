@@ -996,6 +996,66 @@ class Specimen(unittest.TestCase):
             self.assertIn("seed is 1, this study has 2", done.stdout + done.stderr)
 
 
+def table_without_wall(folder):
+    """states.csv of a study folder, the wall_s column left out."""
+    with open(os.path.join(folder, "states.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: v for k, v in r.items() if k != "wall_s"} for r in rows]
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Branch(unittest.TestCase):
+    def test_loop_and_drying_branch_off_a_stored_primary_curve(self):
+        # a loop and a drying started from the stored primary curve (--branch-from) give the
+        # table of the same program run from the prepared specimen, every stage run (all
+        # columns but wall_s): the same grains at the branch point; the shared stages are
+        # copied (their logs byte for byte), not run again
+        with tempfile.TemporaryDirectory() as tmp:
+            d = lambda name: os.path.join(tmp, name)    # noqa: E731
+            done = run_driver(["F30V1Vm3", "--out", d("primary"), "--keep-restarts", "-1"]
+                              + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            for name, extra in (("loop", ["--loops", "1.77828:1"]),
+                                ("dry", ["--dry-at", "1.77828"])):
+                whole = run_driver(["F30V1Vm3", "--out", d(name), "--specimen", d("primary")]
+                                   + extra + SHORT)
+                self.assertEqual(whole.returncode, 0, whole.stdout + whole.stderr)
+                branch = run_driver(["F30V1Vm3", "--out", d(f"{name}-branch"),
+                                     "--branch-from", d("primary")] + extra + SHORT)
+                self.assertEqual(branch.returncode, 0, branch.stdout + branch.stderr)
+                self.assertIn(f"branch: stages 0-2, up to P* = 1.77828 (load) taken from "
+                              f"{d('primary')}", branch.stdout)
+                self.assertIn("branch: 2 stage(s) not run again", branch.stdout)
+                self.assertEqual(table_without_wall(d(f"{name}-branch")),
+                                 table_without_wall(d(name)), name)
+                for n in (1, 2):
+                    with open(os.path.join(d("primary"), "stages", f"{n:03d}.log")) as a, \
+                            open(os.path.join(d(f"{name}-branch"), "stages",
+                                              f"{n:03d}.log")) as b:
+                        self.assertEqual(a.read(), b.read(), f"{name}: stage {n}")
+            # a primary curve that kept only its last restarts: the branch starts from the
+            # prepared specimen and runs the shared stages again, with the same table
+            done = run_driver(["F30V1Vm3", "--out", d("short"), "--specimen", d("primary")]
+                              + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            branch = run_driver(["F30V1Vm3", "--out", d("loop-from-short"), "--branch-from",
+                                 d("short"), "--loops", "1.77828:1"] + SHORT)
+            self.assertEqual(branch.returncode, 0, branch.stdout + branch.stderr)
+            self.assertIn("whose restart", branch.stdout)
+            self.assertIn("stages 1-2 run again", branch.stdout)
+            self.assertEqual(table_without_wall(d("loop-from-short")), table_without_wall(
+                d("loop")))
+            # other settings than the source's, or with --specimen: refused
+            bad = run_driver(["F30V1Vm3", "--out", d("bad"), "--branch-from", d("primary"),
+                              "--tvisc", "5e-4", "--dry-at", "1.77828"] + SHORT)
+            self.assertNotEqual(bad.returncode, 0)
+            self.assertIn("tvisc: 0.001 there, 0.0005 here", bad.stderr)
+            self.assertFalse(os.path.exists(d("bad")))
+            bad = run_driver(["F30V1Vm3", "--out", d("bad"), "--branch-from", d("primary"),
+                              "--specimen", d("primary")] + SHORT)
+            self.assertIn("--specimen and --branch-from: give one", bad.stderr)
+
+
 # one prepared specimen loaded both ways: the preparation is not under test, so quick
 QUICK = ["--cells", "2", "--pmax", "1e-3", "--preset", "quick", "--no-figures"]
 
