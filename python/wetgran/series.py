@@ -17,7 +17,7 @@ drawn:
   against sigma_1* of the oedometric samples, loading and unloading (mean and standard
   error over the specimens; the first two as absolute values on a log axis);
 * ``pnc``: P(N_c), the fraction of grains with N_c contacts (pairs with gap <= 0 in the
-  pairs dump), at P* = 1e-3, 1e-1 and 10 (loading; sigma_1* for the oedometric samples;
+  pairs dump), at P* = 1e-3, 1e-1, 1 and 10 (loading; sigma_1* for the oedometric samples;
   the states a run dumped), one panel per state: mean over the specimens and its standard
   error (thesis Figs. 3.18, 3.23, 3.28, 3.39);
 * ``forces``, ``forces-mean``: the probability densities of F_N/F_0, and of F_N/<F_N>
@@ -30,7 +30,9 @@ drawn:
 * ``slices`` (agitation series): the contact network of specimen 1 of each sample at the
   first state side by side (tools/wetgran_slices.py);
 * ``series.csv``: one row per sample: parameter value, specimens, and mean and standard
-  error of e prepared, loss of the first step, end of Regime I, lambda, e at the largest P*.
+  error of e prepared, loss of the first step, the end of Regime I by both rules and lambda
+  over the fit range and the steepest decade (wetgran/regimes.py; ``parameters`` draws
+  both readings), e at the largest P*.
 """
 
 import csv
@@ -48,6 +50,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from . import ensemble as we
 from . import paths
 from .names import parse_name
+from .regimes import LAMBDA_RANGE, REGIME_I_DROP, REGIME_I_RELATIVE_DROP
 
 DPI = 90
 BRANCH_STYLE = {"loading": "-", "unloading": "--"}
@@ -57,7 +60,7 @@ FORCE_BINS = 40          # bins of the F_N densities
 # (Figs. 3.18, 3.23, 3.28, 3.39), a subset: the states the campaign dumps (pmin and
 # campaign.DUMPED_STATES)
 FORCE_STATES = (1e-3, 1e-2, 1e-1, 1.0, 10.0)
-PNC_STATES = (1e-3, 1e-1, 10.0)
+PNC_STATES = (1e-3, 1e-1, 1.0, 10.0)
 # the kinds of interaction of the F_N densities: line style, label
 FORCE_KINDS = {"compressive": ("-", "compressive contacts ($F_N > 0$)"),
                "tensile": ("--", "tensile contacts ($F_N < 0$)"),
@@ -67,7 +70,8 @@ FORCE_SCALES = {"forces": ("f0", "$F_N/F_0$"),
                 "forces-mean": ("mean", r"$F_N/\langle F_N\rangle_c$ ($_c$: of the contacts)")}
 STRESS_LABEL = {"P*": "$P^*$", "sigma_1*": r"$\sigma_1^*$"}   # modes.LoadingMode.stress
 LOG_PARAMETERS = ("v0", "vm", "mur")   # parameters drawn on a log axis
-SERIES_COLUMNS = ("e_prepared", "first_step_loss", "P_star_regime_I_end", "lambda")
+SERIES_COLUMNS = ("e_prepared", "first_step_loss", "P_star_regime_I_end",
+                  "P_star_regime_I_end_relative", "lambda", "lambda_steepest")
 # the series parameter: its label and the Sample attribute (wetgran_study) that gives it
 PARAMETERS = {"phi0": ("$\\Phi_0$", "phi0"), "v0": ("$V_0/V^*$", "v0"),
               "vm": ("$V_m/d^3$", "vm_ratio"), "mur": ("$\\mu_R/d$", "mur"),
@@ -239,17 +243,29 @@ def parameters(out, series, outdir):
         rows.append((sample, parameter_value(sample, par), len(members))
                     + tuple(x for q in SERIES_COLUMNS for x in stats[q][:2]))
     fig, axes = plt.subplots(1, 2, figsize=(9.6, 3.6))
-    for ax, q, yl in ((axes[0], "P_star_regime_I_end", "end of Regime I, $P^*$"),
-                      (axes[1], "lambda", r"$\lambda$")):
-        xs, ms, ss = [], [], []
-        for k, sample in enumerate(series["samples"]):
-            m, se, _ = pts[sample][q]
-            if m is None:
-                continue
-            xs.append(k if par == "mode" else parameter_value(sample, par))
-            ms.append(m)
-            ss.append(se or 0.0)
-        ax.errorbar(xs, ms, yerr=ss, marker="o", capsize=3, linestyle="-")
+    # each panel: the rule of regimes.py and its second reading (wetgran/regimes.py)
+    panels = ((axes[0], "end of Regime I, $P^*$",
+               (("P_star_regime_I_end", f"e within {REGIME_I_DROP:g} of the first state"),
+                ("P_star_regime_I_end_relative",
+                 f"within {100 * REGIME_I_RELATIVE_DROP:g} % of the collapse"))),
+              (axes[1], r"$\lambda$",
+               (("lambda", f"{LAMBDA_RANGE[0]:g} <= $P^*$ <= {LAMBDA_RANGE[1]:g}"),
+                ("lambda_steepest", "steepest decade"))))
+    for ax, yl, quantities in panels:
+        for (q, label), ls in zip(quantities, ("-", "--")):
+            xs, ms, ss = [], [], []
+            for k, sample in enumerate(series["samples"]):
+                m, se, _ = pts[sample][q]
+                if m is None:
+                    continue
+                xs.append(k if par == "mode" else parameter_value(sample, par))
+                ms.append(m)
+                ss.append(se or 0.0)
+            if xs:
+                ax.errorbar(xs, ms, yerr=ss, marker="o", capsize=3, linestyle=ls, label=label)
+        ax.legend(frameon=False, fontsize="x-small")
+        q = quantities[0][0]
+        ms = [pts[x][q][0] for x in series["samples"] if pts[x][q][0] is not None]
         if par == "mode":
             ax.set_xticks(range(len(series["samples"])))
             ax.set_xticklabels([parameter_value(x, par) for x in series["samples"]])
