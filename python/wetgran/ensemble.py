@@ -19,7 +19,10 @@ is not finished contributes the states it has.
   state (a state that is not an equilibrium is not a result); sd is the sample standard
   deviation (n - 1), se = sd / sqrt(n_eq); empty cells where n_eq < 2 (sd, se) or 0 (mean);
 * ``members.csv``: per member: seed, states, states in equilibrium, steps (stages and
-  preparation), wall time, e and z_c of the prepared specimen, e at the first state and
+  preparation), wall time, whether the prepared specimen met the preparation's criteria
+  (``preparation_met``: one cluster in equilibrium; 0 for a specimen loaded with
+  --load-unfinished, also named in summary.md) and its ``prepared_clusters``, e and z_c of
+  the prepared specimen, e at the first state and
   the loss of the first pressure step (prepared - first), the collapse slope ``lambda`` (fit
   of e against ln P* on the loading branch over --fit, default the thesis' 0.04 <= P* <= 2),
   ``lambda_steepest`` with its window ``P_star_steepest_lo``, ``P_star_steepest_hi`` (the
@@ -73,7 +76,7 @@ import statistics
 import sys
 
 from . import paths
-from .state import ZH
+from .state import ZH, preparation_missed
 from .regimes import (LAMBDA_RANGE, REGIME_I_DROP, REGIME_I_RELATIVE_DROP, REGIME_III_SLOPE,
                       collapse_slope, lambda_steepest_decade, regime_i_end,
                       regime_i_end_relative, regime_iii_start)
@@ -181,12 +184,14 @@ def aggregate_states(runs, quantities=QUANTITIES):
 
 def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     prep = os.path.join(paths.member_folder(folder, seed), "prepare.csv")
-    e_prep = prep_steps = zc_prep = None
+    e_prep = prep_steps = zc_prep = clusters = met = None
     if os.path.exists(prep):
         pr = read_rows(prep)
         if pr:
             e_prep, zc_prep = number(pr[0], "e"), number(pr[0], "z_c")
             prep_steps = number(pr[0], "steps")
+            clusters = number(pr[0], "clusters")
+            met = 0 if preparation_missed(pr[0]) else 1
     steps = statistics.fsum(number(r, "steps") or 0.0 for r in rows)
     wall = statistics.fsum(number(r, "wall_s") or 0.0 for r in rows)
     e_first = number(rows[0], "e") if rows else None
@@ -194,6 +199,7 @@ def member_summary(folder, seed, rows, fit=LAMBDA_RANGE):
     lam_steepest, steepest_lo, steepest_hi = lambda_steepest_decade(rows) or (None,) * 3
     return {"seed": seed, "states": len(rows), "states_eq": sum(map(in_equilibrium, rows)),
             "steps": int(steps), "preparation_steps": prep_steps, "wall_s": wall,
+            "preparation_met": met, "prepared_clusters": clusters,
             "e_prepared": e_prep, "z_c_prepared": zc_prep, "e_first": e_first,
             "first_step_loss": e_prep - e_first if None not in (e_prep, e_first) else None,
             "lambda": lam, "lambda_steepest": lam_steepest, "P_star_steepest_lo": steepest_lo,
@@ -244,6 +250,13 @@ def aggregate(folder, fit=LAMBDA_RANGE, figures=True):
              f"{len(runs)} specimens (seeds {', '.join(map(str, sorted(runs)))}); means over "
              "the specimens in equilibrium at each state ± one standard error "
              "(sd/sqrt(n_eq)).", ""]
+    unfinished = [p["seed"] for p in per if p["preparation_met"] == 0]
+    if unfinished:
+        lines += [f"**Specimens that missed the preparation's criteria** (several clusters or "
+                  f"no equilibrium, loaded with --load-unfinished): seeds "
+                  f"{', '.join(map(str, unfinished))} (members.csv: preparation_met, "
+                  "prepared_clusters).", ""]
+
     def column(key):
         return [p[key] for p in per if p[key] is not None]
 

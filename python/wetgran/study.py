@@ -68,6 +68,12 @@ prepared specimen loaded isotropically and oedometrically (thesis 4.2); then eve
 variable of its preparation (in.prepare's, from DIR2/study.json, and the ranks) must be
 those of this study, or it is refused naming the variables that differ.
 
+The preparation ends when all grains form one cluster and the equilibrium criterion holds
+(SCENES.md 1.3), or at its step limit (--prep-max-steps). A specimen that missed either
+criterion is not the thesis' specimen: the study stops before loading it, unless
+--load-unfinished is given; then its states are loaded and marked (states.csv column
+preparation_met = 0; the ensembles' members.csv likewise).
+
 --branch-from DIR2 takes from the study folder DIR2 (same sample, size, seed and settings)
 the stages this study's program shares with DIR2's: its beginning up to the first stage
 where the two programs part, e.g. the primary curve up to the start of a loop (--loops) or
@@ -108,6 +114,7 @@ from . import settings
 from .errors import StudyError
 from .names import GRAMMAR, parse_name, series
 from .program import build_program, kappa_unit, stiffness
+from .state import preparation_missed
 from .paths import STUDY
 
 # the files of one stage's LAMMPS run, named by the driver (in.prepare and in.stage
@@ -594,6 +601,13 @@ class Study:
             self.write_table()
         return last
 
+    def preparation_missed(self):
+        """The criteria the prepared specimen (stage 0's row) missed, as text: several
+        clusters, no equilibrium at the step limit; empty when it met both."""
+        with open(self.path(0, "row.csv")) as f:
+            row = next(csv.DictReader(f))
+        return preparation_missed(row)
+
     def copy_prepare_row(self):
         src, dst = self.path(0, "row.csv"), os.path.join(self.out, "prepare.csv")
         if os.path.exists(src) and not os.path.exists(dst):
@@ -682,6 +696,11 @@ class Study:
             rows.append(r)
         if not rows:
             return None
+        # the driver's mark of every state (not in the row files: the stages' rows are
+        # LAMMPS' own): whether the prepared specimen met the preparation's criteria
+        met = "0" if self.preparation_missed() else "1"
+        header = header + ["preparation_met"]
+        rows = [r + [met] for r in rows]
         buf = io.StringIO()
         csv.writer(buf, lineterminator="\n").writerows([header] + rows)
         path = os.path.join(self.out, "states.csv")
@@ -749,6 +768,18 @@ class Study:
             if a.stop_after is not None and done_now >= a.stop_after:
                 self.say(f"stopped after {done_now} stage(s) (--stop-after); rerun to resume")
                 break
+            if n == 1:
+                missed = self.preparation_missed()
+                if missed and not a.load_unfinished:
+                    raise StudyError(
+                        f"the prepared specimen missed the preparation's criteria ({missed}; "
+                        "SCENES.md 1.3: one cluster in equilibrium): not loaded. Prepare it "
+                        "again with a larger --prep-max-steps (and --fresh), or give "
+                        "--load-unfinished to load it as it is (its states are marked: "
+                        "preparation_met = 0)")
+                if missed:
+                    self.say(f"WARNING: loading a specimen that missed the preparation's "
+                             f"criteria ({missed}), --load-unfinished; its states are marked")
             if n == 0:
                 wall = self.adopt_specimen() if a.specimen else self.prepare()
                 warnings = []
@@ -1005,6 +1036,11 @@ def parser(prog=PROGS[1]):
                          "DIR (same sample, size, seed and settings) from DIR instead of "
                          "running them: a loop or a drying branching off a stored primary "
                          "curve (DIR run with --keep-restarts -1)")
+    ap.add_argument("--load-unfinished", action="store_true",
+                    help="load a prepared specimen that missed the preparation's criteria "
+                         "(several clusters, or no equilibrium at --prep-max-steps); its "
+                         "states are marked (preparation_met = 0). Without it the study "
+                         "stops before loading such a specimen")
     ap.add_argument("--no-figures", action="store_true", help="no figures at the end")
     ap.add_argument("--show", action="store_true", help="print the sample and its program")
     ap.add_argument("--list", action="store_true", help="the sample names of SCENES.md 3")

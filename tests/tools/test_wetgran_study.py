@@ -1056,6 +1056,47 @@ class Branch(unittest.TestCase):
             self.assertIn("--specimen and --branch-from: give one", bad.stderr)
 
 
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class UnfinishedPreparation(unittest.TestCase):
+    def test_a_specimen_that_missed_the_criteria_is_not_loaded_unless_asked(self):
+        # a preparation cut short (2000 steps per phase) leaves several clusters out of
+        # equilibrium (its row says how many): the study stops before stage 1; the same
+        # command with --load-unfinished resumes, loads it and marks every state, and an
+        # ensemble of it names it; a specimen that met the criteria is marked 1
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "ensemble")
+            args = ["F30V1Vm3", "--out", out, "--seeds", "1", "--prep-max-steps", "2000"] + SHORT
+            done = run_driver(args)
+            self.assertEqual(done.returncode, 1, done.stdout + done.stderr)   # a member failed
+            folder = os.path.join(out, "seed1")
+            with open(os.path.join(folder, "prepare.csv")) as f:
+                prep = next(csv.DictReader(f))
+            clusters = int(float(prep["clusters"]))
+            self.assertGreater(clusters, 1)
+            self.assertEqual(prep["equilibrium"], "0")
+            self.assertIn(f"missed the preparation's criteria ({clusters} clusters, no "
+                          "equilibrium at the step limit", done.stdout)
+            self.assertFalse(os.path.exists(os.path.join(folder, "stages", "001.row.csv")))
+            done = run_driver(args + ["--load-unfinished"])
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            self.assertIn("WARNING: loading a specimen that missed", done.stdout)
+            with open(os.path.join(folder, "states.csv")) as f:
+                states = list(csv.DictReader(f))
+            self.assertEqual(len(states), 5)
+            self.assertEqual({r["preparation_met"] for r in states}, {"0"})
+            with open(os.path.join(out, "members.csv")) as f:
+                member = next(csv.DictReader(f))
+            self.assertEqual((member["preparation_met"], member["prepared_clusters"]),
+                             ("0", repr(float(clusters))))
+            with open(os.path.join(out, "summary.md")) as f:
+                self.assertIn("missed the preparation's criteria** (several clusters or no "
+                              "equilibrium, loaded with --load-unfinished): seeds 1", f.read())
+            done = run_driver(["F30V1Vm3", "--out", os.path.join(tmp, "met")] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(os.path.join(tmp, "met", "states.csv")) as f:
+                self.assertEqual({r["preparation_met"] for r in csv.DictReader(f)}, {"1"})
+
+
 # one prepared specimen loaded both ways: the preparation is not under test, so quick
 QUICK = ["--cells", "2", "--pmax", "1e-3", "--preset", "quick", "--no-figures"]
 
