@@ -38,8 +38,10 @@ is not finished contributes the states it has.
   steepest decades and how many members have each), lambda_steepest - lambda (mean and
   standard error over the members that have both), and the table of e, z_c, z_d per state;
 * ``figures/ensemble-compression.png`` (e against log P*: mean, band of one standard error
-  and one standard deviation, loading and unloading distinguished) and
-  ``figures/ensemble-coordination.png`` (z_c, z_d, z_+, z_-).
+  and one standard deviation, loading and unloading distinguished),
+  ``figures/ensemble-coordination.png`` (z_c, z_d, z_+, z_-) and, where the members have
+  the z(h) columns, ``figures/ensemble-zh.png`` (z(h) against h/<d> at the loading states of
+  whole decades of P*, thesis Fig. 3.19; the numbers are ensemble.csv's z_h* columns).
 
 **compare** pairs the members of A and B by seed (the same specimen when B was loaded with
 ``--specimen A``, else the same seeds) and writes, per state present in both with both
@@ -754,7 +756,36 @@ def plot_ensemble(rows, outdir, title=""):
     fig.savefig(path, dpi=110)
     plt.close(fig)
     made.append(path)
+    zh = zh_curves(rows)
+    if zh:
+        fig, ax = plt.subplots(figsize=(6.4, 4.4))
+        for p, h, m, se in zh:
+            ax.errorbar(h, m, yerr=se, marker="o", ms=3, capsize=2, label=f"P* = {p:g}")
+        ax.set_xlabel("h/<d>")
+        ax.set_ylabel("z(h)")
+        ax.set_title(f"{title}: z(h) on the loading branch, mean ± 1 se", fontsize=9)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        path = os.path.join(outdir, "ensemble-zh.png")
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        made.append(path)
     return made
+
+
+def zh_curves(rows):
+    """z(h) against h/<d> (thesis Fig. 3.19) at the loading states of whole decades of P*
+    that have the z(h) columns: [(P*, [h/d], [mean], [se])] (se 0 below two specimens)."""
+    out = []
+    for r in rows:
+        decade = math.log10(r["P_star"])
+        if r["branch"] != "loading" or abs(decade - round(decade)) > 1e-6:
+            continue
+        pts = [(h, r[f"z_h{label}_mean"], r[f"z_h{label}_se"] or 0.0) for label, h in ZH
+               if r.get(f"z_h{label}_mean") is not None]
+        if len(pts) == len(ZH):
+            out.append((r["P_star"], *(list(c) for c in zip(*pts))))
+    return out
 
 
 def _fit(text):

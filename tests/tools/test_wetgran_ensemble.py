@@ -29,6 +29,7 @@ from study_runs import HAVE_LMP, TOOLS, kill_when, run_driver  # noqa: E402
 
 from wetgran import ensemble as we  # noqa: E402
 from wetgran import regimes  # noqa: E402
+from wetgran import state as wetgran_state  # noqa: E402
 
 COLUMNS = ["state", "branch", "P_star", "e", "z", "z_c", "z_d", "z_plus", "z_minus",
            "equilibrium", "steps", "wall_s", "yy_cap_kPa", "yy_distant_ratio", "yy_cap_ratio",
@@ -104,6 +105,46 @@ class Aggregate(unittest.TestCase):
             self.assertEqual([int(r["n_eq"]) for r in table], [4, 2, 4, 3, 4, 4])
             for name in ("ensemble-compression.png", "ensemble-coordination.png"):
                 self.assertGreater(os.path.getsize(os.path.join(tmp, "figures", name)), 10000)
+            # z(h): these members lack z_h0025, so no curve is whole and none is drawn
+            self.assertEqual(we.zh_curves(we.stored_table(os.path.join(tmp, "ensemble.csv"))),
+                             [])
+            self.assertFalse(os.path.exists(os.path.join(tmp, "figures", "ensemble-zh.png")))
+
+    def test_zh_against_h_at_whole_decades(self):
+        # z(h) curves at the loading states of whole decades of P*, from every z_h column,
+        # mean and se over the members in equilibrium, computed here
+        with tempfile.TemporaryDirectory() as tmp:
+            rng = random.Random(5)
+            data = {}
+            for seed in (1, 2, 3):
+                rows = []
+                for state, branch, p in PROGRAM + [(7, "loading", 0.00316)]:
+                    zc = 4 + rng.uniform(0, 0.5)
+                    row = {"state": state, "branch": branch, "P_star": p, "e": 2.0, "z_c": zc,
+                           "equilibrium": 1}
+                    row.update({f"z_h{label}": zc + 10 * h + rng.uniform(0, 0.2)
+                                for label, h in wetgran_state.ZH})
+                    rows.append(row)
+                data[seed] = rows
+                d = os.path.join(tmp, f"seed{seed}")
+                os.makedirs(d)
+                with open(os.path.join(d, "states.csv"), "w", newline="") as f:
+                    w = csv.DictWriter(f, list(rows[0]))
+                    w.writeheader()
+                    w.writerows(rows)
+            # the last row (P* = 0.00316, loading) is no whole decade: program order kept
+            we.aggregate(tmp)
+            curves = we.zh_curves(we.stored_table(os.path.join(tmp, "ensemble.csv")))
+            self.assertEqual([c[0] for c in curves], [0.001, 0.01, 0.1, 1.0])
+            for p, h, m, se in curves:
+                k = next(i for i, (_, b, q) in enumerate(PROGRAM) if q == p and b == "loading")
+                self.assertEqual(h, [x for _, x in wetgran_state.ZH])
+                for (label, _), mean, err in zip(wetgran_state.ZH, m, se):
+                    x = np.array([data[s][k][f"z_h{label}"] for s in (1, 2, 3)])
+                    self.assertAlmostEqual(mean, x.mean(), places=9)
+                    self.assertAlmostEqual(err, x.std(ddof=1) / math.sqrt(3), places=9)
+            self.assertGreater(os.path.getsize(os.path.join(tmp, "figures", "ensemble-zh.png")),
+                               10000)
 
     def test_member_lambda_and_regime_i(self):
         with tempfile.TemporaryDirectory() as tmp:
