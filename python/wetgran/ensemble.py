@@ -698,7 +698,8 @@ def plot_compare(ensembles, path):
 
 def plot_ensemble(rows, outdir, title=""):
     """e against log P* and the coordination numbers: mean, band of one standard error
-    (dark) and one standard deviation (light), loading and unloading distinguished."""
+    (dark) and one standard deviation (light), loading and unloading distinguished; z(h)
+    against h/<d> where the members have its columns."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -709,6 +710,17 @@ def plot_ensemble(rows, outdir, title=""):
         pts = [(r["P_star"], r[f"{q}_mean"], r[f"{q}_sd"] or 0.0, r[f"{q}_se"] or 0.0)
                for r in rows if r["branch"] == branch and r[f"{q}_mean"] is not None]
         return [list(c) for c in zip(*pts)] if pts else None
+
+    def save(fig, ax, xlabel, ylabel, heading, name, **legend):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(f"{title}: {heading}", fontsize=9)
+        ax.legend(**legend)
+        fig.tight_layout()
+        path = os.path.join(outdir, name)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        made.append(path)
 
     styles = {"loading": ("-", "o"), "unloading": ("--", "s")}
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
@@ -724,15 +736,8 @@ def plot_ensemble(rows, outdir, title=""):
         ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
                         color=c, alpha=0.35, lw=0)
     n = max((r["n_eq"] for r in rows), default=0)
-    ax.set_xlabel("P*")
-    ax.set_ylabel("e")
-    ax.set_title(f"{title}: mean of {n} specimens, ±1 se (dark), ±1 sd (light)", fontsize=9)
-    ax.legend()
-    fig.tight_layout()
-    path = os.path.join(outdir, "ensemble-compression.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    made.append(path)
+    save(fig, ax, "P*", "e", f"mean of {n} specimens, ±1 se (dark), ±1 sd (light)",
+         "ensemble-compression.png")
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for q, label in (("z_c", "z_c"), ("z_d", "z_d"), ("z_plus", "z_+"), ("z_minus", "z_-")):
@@ -747,29 +752,16 @@ def plot_ensemble(rows, outdir, title=""):
             color = line.get_color()
             ax.fill_between(p, [a - b for a, b in zip(m, se)], [a + b for a, b in zip(m, se)],
                             color=color, alpha=0.3, lw=0)
-    ax.set_xlabel("P*")
-    ax.set_ylabel("coordination")
-    ax.set_title(f"{title}: mean ± 1 se (dashed: unloading)", fontsize=9)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(outdir, "ensemble-coordination.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    made.append(path)
+    save(fig, ax, "P*", "coordination", "mean ± 1 se (dashed: unloading)",
+         "ensemble-coordination.png", fontsize=8)
+
     zh = zh_curves(rows)
     if zh:
         fig, ax = plt.subplots(figsize=(6.4, 4.4))
         for p, h, m, se in zh:
             ax.errorbar(h, m, yerr=se, marker="o", ms=3, capsize=2, label=f"P* = {p:g}")
-        ax.set_xlabel("h/<d>")
-        ax.set_ylabel("z(h)")
-        ax.set_title(f"{title}: z(h) on the loading branch, mean ± 1 se", fontsize=9)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        path = os.path.join(outdir, "ensemble-zh.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        made.append(path)
+        save(fig, ax, "h/<d>", "z(h)", "z(h) on the loading branch, mean ± 1 se",
+             "ensemble-zh.png", fontsize=8)
     return made
 
 
