@@ -40,12 +40,16 @@ class Setting:
     above: float = None              # values must be above this
     modes: tuple = None              # the loading modes it applies to (None: all)
     legacy: object = None            # its value in a manifest written before it existed
+    rpr: object = None               # its default for the samples with rolling resistance
 
     @property
     def option(self):
         return "--" + self.name.replace("_", "-")
 
-    def value(self, preset):
+    def value(self, preset, rpr=False):
+        """The default under PRESET, for a sample with rolling resistance when RPR."""
+        if rpr and self.rpr is not None:
+            return self.rpr
         d = self.default
         return d[preset] if isinstance(d, dict) else d
 
@@ -141,9 +145,13 @@ SETTINGS = (
     Setting("tinertial", float, 0.0,
             "creep criterion of compute wetgran/equilibrium (inertial); 0: off",
             _stage("tinertial")),
-    Setting("max_steps", int, 2000000, "step limit per stage", _stage("maxsteps")),
+    # the rolling-resistance samples creep for longer and aggregate more slowly (F30R2V1Vm3:
+    # stages of up to 4.5M steps at N = 108, one cluster after 7.7M steps at N = 500;
+    # doc/results.md 9): larger step limits, the safety net of a protocol that has none
+    Setting("max_steps", int, 2000000, "step limit per stage", _stage("maxsteps"),
+            rpr=20000000),
     Setting("prep_max_steps", int, 5000000, "step limit of each preparation phase",
-            {"in.prepare": ("mixmax", "aggmax")}),
+            {"in.prepare": ("mixmax", "aggmax")}, rpr=20000000),
     Setting("check", int, 100, "steps between equilibrium checks", _both("check")),
 )
 BY_NAME = {s.name: s for s in SETTINGS}
@@ -155,9 +163,10 @@ def _default_text(s):
     values = sorted({s.value(p) for p in PRESET_NAMES}, key=str)
     if s.follows:
         return f"default: that of --{s.follows.replace('_', '-')}"
+    rpr = f"; {s.text(s.rpr)} with rolling resistance" if s.rpr is not None else ""
     if len(values) == 1:
-        return f"default {s.text(values[0])}"
-    return "default " + ", ".join(f"{p} {s.text(s.value(p))}" for p in PRESET_NAMES)
+        return f"default {s.text(values[0])}{rpr}"
+    return "default " + ", ".join(f"{p} {s.text(s.value(p))}" for p in PRESET_NAMES) + rpr
 
 
 def add_arguments(ap):
@@ -172,11 +181,12 @@ def add_arguments(ap):
                         help=f"{s.help} ({_default_text(s)})")
 
 
-def apply_preset(args):
-    """Fills the settings not given on the command line from args.preset."""
+def apply_preset(args, rpr=False):
+    """Fills the settings not given on the command line from args.preset (for a sample with
+    rolling resistance when RPR)."""
     for s in SETTINGS:
         if getattr(args, s.name) is None and s.follows is None:
-            setattr(args, s.name, s.value(args.preset))
+            setattr(args, s.name, s.value(args.preset, rpr))
     for s in SETTINGS:
         if s.follows and getattr(args, s.name) is None:
             setattr(args, s.name, getattr(args, s.follows))

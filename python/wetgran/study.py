@@ -440,7 +440,7 @@ class Study:
         # a setting newer than the folder that in.prepare does not see: any value will do
         a = argparse.Namespace(preset=settings.DEFAULT_PRESET,
                                **dict.fromkeys(s.name for s in settings.SETTINGS))
-        settings.apply_preset(a)
+        settings.apply_preset(a, bool(parse_name(recorded["sample"]).rpr))
         for k in keys:
             setattr(a, k, recorded[k])
         a.loops = [tuple(x) for x in recorded["loops"]]
@@ -1069,7 +1069,7 @@ def main(argv=None, prog="wetgran_study.py"):
         problem = settings.not_for_mode(args, sample.mode)
         if problem:
             raise StudyError(problem)
-        settings.apply_preset(args)
+        settings.apply_preset(args, bool(sample.rpr))
         problem = settings.out_of_range(args)
         if problem:
             raise StudyError(problem)

@@ -249,6 +249,22 @@ class Settings(unittest.TestCase):
                          [("in.prepare", "tspin", "1e-3", "${tvisc}"),
                           ("in.stage", "quench", "30000", "20000")])
 
+    def test_rolling_resistance_samples_have_larger_step_limits(self):
+        # the step limits of a sample with rolling resistance, unless given; the others keep
+        # the preset's; the manifest of a study records the value it ran with
+        for sample, given, stage, prep in (("F30R2V1Vm3", [], 20000000, 20000000),
+                                           ("F30V1Vm3", [], 2000000, 5000000),
+                                           ("F30R2V1Vm3", ["--max-steps", "123"], 123,
+                                            20000000)):
+            args = ws.parser().parse_args([sample] + given)
+            settings.apply_preset(args, bool(names.parse_name(sample).rpr))
+            self.assertEqual((args.max_steps, args.prep_max_steps), (stage, prep), sample)
+            self.assertEqual(settings.script_vars(args, "in.stage")["maxsteps"], str(stage))
+            self.assertEqual(settings.manifest(args)["max_steps"], stage)
+        done = subprocess.run([sys.executable, DRIVER, "F30R2V1Vm3", "--N", "108", "--show"],
+                              capture_output=True, text=True, env=ENV)
+        self.assertEqual(done.returncode, 0, done.stderr)
+
     def test_options_reach_the_scripts(self):
         # each option given on the command line is the value of its LAMMPS variable(s), the
         # others the preset's; every variable exists in its script
