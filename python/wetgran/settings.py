@@ -145,9 +145,12 @@ SETTINGS = (
     Setting("tinertial", float, 0.0,
             "creep criterion of compute wetgran/equilibrium (inertial); 0: off",
             _stage("tinertial")),
-    # the rolling-resistance samples creep for longer and aggregate more slowly (F30R2V1Vm3:
-    # stages of up to 4.5M steps at N = 108, one cluster after 7.7M steps at N = 500;
-    # doc/results.md 9): larger step limits, the safety net of a protocol that has none
+    # the rolling-resistance samples have linear contacts whose critical time step is 10
+    # times the Hertz samples' smaller (1.0e-9 s against 1.0e-8 s, MODEL.md 2.5): the same
+    # physical time of creep or aggregation takes 10 times the steps (F30R2V1Vm3: stages of
+    # up to 4.5M steps at N = 108, one cluster after 7.1M steps at N = 500, where F30V1Vm3
+    # has 0.4-0.7M; doc/results.md 9), and so do the step limits, the safety net of a
+    # protocol that has none
     Setting("max_steps", int, 2000000, "step limit per stage", _stage("maxsteps"),
             rpr=20000000),
     Setting("prep_max_steps", int, 5000000, "step limit of each preparation phase",
