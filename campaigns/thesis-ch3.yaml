@@ -31,6 +31,10 @@ series:
     title: polydisperse (d_max = 2 d_min, Phi_0 = 0.24, Soulie law), agitation V_0/V*
     parameter: v0
     samples: [PoV1Vm3, PoV2Vm3, PoV3Vm3, PoV4Vm3, PoV5Vm3, PoV6Vm3]
+  mono-poly:
+    title: monodisperse (Phi_0 = 0.25) against polydisperse (Phi_0 = 0.24), V1, Vm3
+    parameter: poly
+    samples: [F25V1Vm3, PoV1Vm3]
   rpr-phi0:
     title: rolling resistance R2, initial solid fraction Phi_0 (V1, Vm3)
     parameter: phi0

@@ -17,7 +17,7 @@ A campaign file (YAML; campaigns/*.yaml, doc/campaigns.md) names the campaign, t
 every specimen (N grains), the specimens per sample (seeds 1..S), the protocol preset and
 the MPI ranks of each run, further options of tools/wetgran_study.py for every run, the
 Slurm resources of a run (runtime in minutes, mem_mb), and its series: for each, a title,
-the parameter that varies along it (phi0, v0, vm, mur or mode) and its samples.
+the parameter that varies along it (phi0, v0, vm, mur, mode or poly) and its samples.
 
 The unit of work is one specimen of one sample: tools/wetgran_study.py SAMPLE --seed k in
 DIR/runs/SAMPLE/seed<k> (resumable; its study.json guards the settings). Snakemake

@@ -75,7 +75,9 @@ SERIES_COLUMNS = ("e_prepared", "first_step_loss", "P_star_regime_I_end",
 # the series parameter: its label and the Sample attribute (wetgran_study) that gives it
 PARAMETERS = {"phi0": ("$\\Phi_0$", "phi0"), "v0": ("$V_0/V^*$", "v0"),
               "vm": ("$V_m/d^3$", "vm_ratio"), "mur": ("$\\mu_R/d$", "mur"),
-              "mode": ("compression", "mode")}
+              "mode": ("compression", "mode"), "poly": ("size distribution", "poly")}
+# the parameters whose values are categories (drawn at evenly spaced ticks, named)
+CATEGORICAL = ("mode", "poly")
 
 
 def ensemble(out, sample):
@@ -88,9 +90,14 @@ def _f(v):
 
 
 def parameter_value(sample, parameter):
-    """The value of the series parameter of a sample (the loading mode's name for mode)."""
+    """The value of the series parameter of a sample (a name for the categories: the
+    loading mode's, mono- or polydisperse)."""
     value = getattr(parse_name(sample), PARAMETERS[parameter][1])
-    return value.name if parameter == "mode" else value
+    if parameter == "mode":
+        return value.name
+    if parameter == "poly":
+        return "polydisperse" if value else "monodisperse"
+    return value
 
 
 def member_dirs(out, sample, seeds):
@@ -190,7 +197,7 @@ def write_csv(path, header, rows):
 
 def _label(sample, parameter):
     v = parameter_value(sample, parameter)
-    return f"{sample} ({v})" if parameter == "mode" else \
+    return f"{sample} ({v})" if parameter in CATEGORICAL else \
         f"{sample} ({PARAMETERS[parameter][0]} = {v:g})"
 
 
@@ -258,7 +265,7 @@ def parameters(out, series, outdir):
                 m, se, _ = pts[sample][q]
                 if m is None:
                     continue
-                xs.append(k if par == "mode" else parameter_value(sample, par))
+                xs.append(k if par in CATEGORICAL else parameter_value(sample, par))
                 ms.append(m)
                 ss.append(se or 0.0)
             if xs:
@@ -266,7 +273,7 @@ def parameters(out, series, outdir):
         ax.legend(frameon=False, fontsize="x-small")
         q = quantities[0][0]
         ms = [pts[x][q][0] for x in series["samples"] if pts[x][q][0] is not None]
-        if par == "mode":
+        if par in CATEGORICAL:
             ax.set_xticks(range(len(series["samples"])))
             ax.set_xticklabels([parameter_value(x, par) for x in series["samples"]])
         elif par in LOG_PARAMETERS:

@@ -115,6 +115,10 @@ class CampaignFiles(unittest.TestCase):
         # SCENES.md 3 isotropic series: 6 + 6 + 10 + 6 + 6 + 6 + 4 samples, 40 distinct
         self.assertEqual(len(wc.load("thesis-ch3").samples), 40)
         self.assertEqual(len(wc.load("thesis-ch4").samples), 10)
+        # mono- against polydisperse (thesis Fig. 3.33): a series of two categories
+        mono_poly = wc.load("thesis-ch3").series["mono-poly"]
+        self.assertEqual([wsr.parameter_value(x, mono_poly["parameter"])
+                          for x in mono_poly["samples"]], ["monodisperse", "polydisperse"])
         c = wc.load("thesis-ch3", N=108, specimens=3, ranks=1, pmax=10, series="phi0,meniscus")
         # 6 + 10 samples, F30V1Vm3 in both series
         self.assertEqual((c.N, c.specimens, c.ranks, len(c.runs())), (108, 3, 1, 45))
