@@ -166,6 +166,19 @@ def _write_atomic(path, text):
     os.replace(tmp, path)
 
 
+RECORDED = "recorded {theirs}, now {mine}"     # a folder's settings against this command's
+THERE = "{theirs} there, {mine} here"            # another folder's against this study's
+
+
+def differences(theirs, mine, form=RECORDED, skip=(), show=repr, name=str):
+    """The lines of a message naming every key whose value differs between two settings
+    dicts (keys in SKIP left out), '  KEY: ' and FORM; empty when none differs."""
+    keys = [k for k in sorted(set(mine) | set(theirs))
+            if k not in skip and mine.get(k) != theirs.get(k)]
+    return "\n".join(f"  {name(k)}: " + form.format(theirs=show(theirs.get(k)),
+                                                     mine=show(mine.get(k))) for k in keys)
+
+
 def check_settings(manifest, mine, what):
     """Records the settings in the manifest file, or checks them against the recorded ones:
     StudyError listing every difference (a folder resumes only with the same command)."""
@@ -174,10 +187,8 @@ def check_settings(manifest, mine, what):
         return
     with open(manifest) as f:
         theirs = {**settings.legacy_values(), **json.load(f)}
-    diff = [k for k in sorted(set(mine) | set(theirs)) if mine.get(k) != theirs.get(k)]
-    if diff:
-        lines = "\n".join(f"  {k}: recorded {theirs.get(k)!r}, now {mine.get(k)!r}"
-                          for k in diff)
+    lines = differences(theirs, mine)
+    if lines:
         raise StudyError(f"{os.path.dirname(manifest)} holds {what} with other settings:\n"
                          f"{lines}\ngive the same options to resume, another --out, or --fresh")
 
@@ -515,13 +526,11 @@ class Study:
                                      "was prepared") from None
             theirs_prep = self.from_manifest(origin, recorded).preparation()
             mine_prep = self.preparation()
-            diff = [k for k in sorted(set(mine_prep) | set(theirs_prep))
-                    if mine_prep.get(k) != theirs_prep.get(k)]
-            if diff:
-                show = lambda v: "unset (the script's default)" if v is None else repr(v)  # noqa
-                lines = "\n".join(
-                    f"  {k}{self.preparation_source(k)}: {show(theirs_prep.get(k))} there, "
-                    f"{show(mine_prep.get(k))} here" for k in diff)
+            lines = differences(
+                theirs_prep, mine_prep, THERE,
+                show=lambda v: "unset (the script's default)" if v is None else repr(v),
+                name=lambda k: k + self.preparation_source(k))
+            if lines:
                 where = f" (in {origin})" if origin != src else ""
                 raise StudyError(f"--specimen {src}: the specimen of {other} was prepared"
                                  f"{where} otherwise than {mine['sample']} would be; "
@@ -546,11 +555,8 @@ class Study:
         with open(manifest) as f:
             theirs = {**settings.legacy_values(), **json.load(f)}
         mine = self.settings()
-        diff = [k for k in sorted(set(mine) | set(theirs))
-                if k not in self.BRANCH_FREE and mine.get(k) != theirs.get(k)]
-        if diff:
-            lines = "\n".join(f"  {k}: {theirs.get(k)!r} there, {mine.get(k)!r} here"
-                               for k in diff)
+        lines = differences(theirs, mine, THERE, skip=self.BRANCH_FREE)
+        if lines:
             raise StudyError(f"--branch-from {src}: a study with other settings (only the "
                              f"program, --pmax, --loops, --dry-at, may differ):\n{lines}")
         other = self.from_manifest(src, theirs)
