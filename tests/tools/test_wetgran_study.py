@@ -1113,6 +1113,59 @@ class UnfinishedPreparation(unittest.TestCase):
                 self.assertEqual({r["preparation_met"] for r in csv.DictReader(f)}, {"1"})
 
 
+def dumped_atoms(path):
+    """{column: numpy array} of the atoms of a one-snapshot LAMMPS dump custom, read here."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    k = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    columns = lines[k].split()[2:]
+    data = np.array([[float(x) for x in line.split()] for line in lines[k + 1:] if line])
+    return {c: data[:, i] for i, c in enumerate(columns)}
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class RollingResistance(unittest.TestCase):
+    def test_small_aggregate_closes_and_its_stage_meets_the_criteria(self):
+        # F30R2V1Vm3 at N = 32 with the default protocol: the aggregation ends with one
+        # cluster in equilibrium, the first stage (P* = 1e-3) in equilibrium; its four
+        # criterion ratios (MODEL.md 4) recomputed here from the grains dumped with the row
+        # (net forces, moments, velocities and spins) and the row's measured stresses:
+        # max |f| / (1e-4 F_1), max |M| / (1e-4 F_1 d), max_a |sigma_aa - P| / (1e-4 F_1 /
+        # d^2), <m v^2/2 + I w^2/2> / (1e-8 F_1 d), I = 2/5 m r^2 (criterion 4 on the total
+        # kinetic energy, the thesis preset)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "rpr")
+            done = run_driver(["F30R2V1Vm3", "--cells", "2", "--pmin", "1e-3", "--pmax", "1e-3",
+                               "--no-figures", "--out", out])
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(os.path.join(out, "prepare.csv")) as f:
+                prep = next(csv.DictReader(f))
+            self.assertEqual((prep["clusters"], prep["equilibrium"]), ("1", "1"))
+            with open(os.path.join(out, "states.csv")) as f:
+                row = next(csv.DictReader(f))
+            with open(os.path.join(out, "scales.csv")) as f:
+                scales = next(csv.DictReader(f))
+            self.assertEqual((row["equilibrium"], row["preparation_met"]), ("1", "1"))
+            a = dumped_atoms(os.path.join(out, "stages", "001.grains.dump"))
+            self.assertEqual(len(a["id"]), 32)
+            d = 2 * a["radius"].mean()
+            p = float(row["P_star"]) * float(scales["P_unit"])
+            f1 = max(float(scales["F0"]), p * d * d)
+            self.assertAlmostEqual(float(row["F1"]) / f1, 1.0, places=8)
+            norm = lambda *c: np.sqrt(sum(a[x] ** 2 for x in c))    # noqa: E731
+            kinetic = 0.5 * a["mass"] * norm("vx", "vy", "vz") ** 2 + 0.2 * a["mass"] * \
+                a["radius"] ** 2 * norm("omegax", "omegay", "omegaz") ** 2
+            residual = max(abs(1000 * float(row[f"s{x}{x}_kPa"]) - p) for x in "xyz")
+            expected = {"eq_force": norm("fx", "fy", "fz").max() / (1e-4 * f1),
+                        "eq_moment": norm("tqx", "tqy", "tqz").max() / (1e-4 * f1 * d),
+                        "eq_stress": residual / (1e-4 * f1 / d ** 2),
+                        "eq_kinetic": kinetic.mean() / (1e-8 * f1 * d)}
+            for q, value in expected.items():
+                self.assertLess(float(row[q]), 1.0, q)
+                self.assertAlmostEqual(float(row[q]), value, delta=1e-5 * max(value, 1e-3),
+                                       msg=q)
+
+
 # one prepared specimen loaded both ways: the preparation is not under test, so quick
 QUICK = ["--cells", "2", "--pmax", "1e-3", "--preset", "quick", "--no-figures"]
 
