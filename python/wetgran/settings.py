@@ -129,6 +129,11 @@ SETTINGS = (
             "MODEL.md 2.3), or v_separation, sqrt(W/m) (Eq. 3.10, smaller by 1.84 at V_m/d^3 "
             "= 1e-3: the reading of versions before 2026-12-24)", {"in.prepare": ("vunit",)},
             choices=("v_star", "v_separation"), legacy="v_separation"),
+    Setting("cohesionless", int, 0,
+            "1: the cohesionless reference (thesis Fig. 3.9b): no aggregation, the mixed gas "
+            "at rest without capillary forces, compressed by the program with every stage "
+            "dry; P* in the wet material's units (its F_0, P_unit)",
+            {"in.prepare": ("cohesionless",)}, choices=(0, 1), legacy=0),
     Setting("imax", float, 1e-3, "oedometric inertial number cap", _stage("imax"), above=0,
             modes=("oedometric",)),
     Setting("cap", str, "prescribed",

@@ -25,7 +25,8 @@ def preparation_missed(row):
     of a prepare.csv or stage 0 row) missed, as text; empty when it met both."""
     missed = []
     clusters = int(float(row.get("clusters") or 1))
-    if clusters != 1:
+    # one cluster is the aggregation's criterion; a cohesionless reference (dry = 1) has none
+    if clusters != 1 and row.get("dry", "0") not in ("1", "1.0"):
         missed.append(f"{clusters} clusters")
     if row.get("equilibrium", "1") not in ("1", "1.0"):
         missed.append("no equilibrium at the step limit")
@@ -100,7 +101,8 @@ COLUMNS = [
     # z(h), the neighbours per grain with gap <= h <d> (compute zh of measure.lmp: row k of
     # its array is h_k/<d>, z(h_k)), at the h/d of the thesis' Figs. 3.19 and 4.14
     *[(f"z_h{label}", num(f"c_zh[{k}][2]")) for k, (label, _) in enumerate(ZH, start=1)],
-    ("K0", num("(v_syy+v_szz)/(2*v_sxx)")),
+    # (0 where sigma_xx is exactly 0: a cohesionless gas at rest, which LAMMPS cannot divide)
+    ("K0", num("(v_syy+v_szz)/(2*(v_sxx+(v_sxx==0)))")),
     ("S_w", num("c_c[v_contacts_saturation]")),
     ("bridged_fraction", num("c_c[v_contacts_bridged_fraction]")),
     ("mean_FN", num("c_c[v_contacts_mean_fn]")),

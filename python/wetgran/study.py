@@ -231,6 +231,10 @@ class Study:
         self.out = os.path.abspath(args.out)
         self.stages_dir = os.path.join(self.out, "stages")
         self.program = build_program(args.pmin, args.pmax, args.loops, args.dry_at)
+        if args.cohesionless:
+            # the cohesionless reference: every stage without capillary forces
+            for s in self.program:
+                s["dry"] = 1
         self._efac = None
         self.child = wl.Child()
         self.tag = ""        # prefix of the progress lines (the seed, in an ensemble)
@@ -1079,6 +1083,9 @@ def main(argv=None, prog="wetgran_study.py"):
         problem = settings.out_of_range(args)
         if problem:
             raise StudyError(problem)
+        if args.cohesionless and args.dry_at is not None:
+            raise StudyError("--dry-at with --cohesionless 1: the cohesionless reference has "
+                             "no capillary force to remove")
         if args.specimen and args.branch_from:
             raise StudyError("--specimen and --branch-from: give one (a branch takes its "
                              "source's prepared specimen too)")

@@ -1166,6 +1166,49 @@ class RollingResistance(unittest.TestCase):
                                        msg=q)
 
 
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Cohesionless(unittest.TestCase):
+    def test_the_cohesionless_reference(self):
+        # --cohesionless 1 (thesis Fig. 3.9b): the prepared specimen is the mixed gas at rest
+        # (no contact, no bridge, in equilibrium; its many "clusters" no criterion), every
+        # stage dry (no bridge, no capillary stress); the scales and the criteria those of
+        # the wet material: F_0 = pi <d> gamma cos(theta) from material.lmp's gamma and
+        # theta, and each state's measured mean stress within the stress criterion of the
+        # prescribed P* P_unit, with F_1 = max(F_0, P <d>^2)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "dry")
+            args = ["F30V1Vm3", "--cells", "2", "--pmin", "0.01", "--pmax", "1",
+                    "--cohesionless", "1", "--no-figures", "--dumps", "none", "--out", out]
+            done = run_driver(args)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(os.path.join(out, "prepare.csv")) as f:
+                prep = next(csv.DictReader(f))
+            self.assertEqual((prep["dry"], prep["equilibrium"], float(prep["z"])), ("1", "1", 0))
+            self.assertGreater(int(prep["clusters"]), 1)
+            with open(os.path.join(STUDY, "material.lmp")) as f:
+                text = f.read()
+            gamma = float(re.search(r"^variable gamma\s+index\s+(\S+)", text, re.M).group(1))
+            theta = float(re.search(r"^variable theta\s+index\s+(\S+)", text, re.M).group(1))
+            with open(os.path.join(out, "scales.csv")) as f:
+                scales = next(csv.DictReader(f))
+            d = float(scales["d_mean"])
+            f0 = math.pi * d * gamma * math.cos(math.radians(theta))
+            self.assertAlmostEqual(float(scales["F0"]) / f0, 1.0, places=9)
+            with open(os.path.join(out, "states.csv")) as f:
+                states = list(csv.DictReader(f))
+            self.assertEqual(len(states), 17)
+            for r in states:
+                self.assertEqual((r["dry"], r["equilibrium"], r["preparation_met"]),
+                                 ("1", "1", "1"))
+                self.assertEqual((float(r["z_d"]), float(r["p_cap_kPa"])), (0.0, 0.0))
+                p = float(r["P_star"]) * float(scales["P_unit"])
+                f1 = max(f0, p * d * d)
+                self.assertAlmostEqual(float(r["F1"]) / f1, 1.0, places=8)
+                self.assertLess(abs(1000 * float(r["P_kPa"]) - p), 1e-4 * f1 / d ** 2)
+            bad = run_driver(args + ["--dry-at", "0.1", "--out", os.path.join(tmp, "bad")])
+            self.assertIn("--dry-at with --cohesionless 1", bad.stderr)
+
+
 # one prepared specimen loaded both ways: the preparation is not under test, so quick
 QUICK = ["--cells", "2", "--pmax", "1e-3", "--preset", "quick", "--no-figures"]
 
