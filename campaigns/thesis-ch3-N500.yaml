@@ -17,6 +17,10 @@ cluster:
   runtime: 120
   mem_mb: 1000
 series:
+  reference:
+    title: the reference sample (Phi_0 = 0.30, V1, Vm3)
+    parameter: v0
+    samples: [F30V1Vm3]
   agitation:
     title: agitation level V_0/V* (Phi_0 = 0.30, Vm3)
     parameter: v0
