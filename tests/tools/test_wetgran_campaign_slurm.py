@@ -102,11 +102,11 @@ class SlurmRoute(unittest.TestCase):
     def test_two_rank_job_equals_the_local_route(self):
         """One sample on 2 ranks (mpirun -np 2 inside the job): a short run (preparation
         phases of 100000 steps, one stage of 20000; the route is under test here, not the
-        physics) loaded once."""
+        physics; the unfinished preparation loaded, --load-unfinished) loaded once."""
         path = os.path.join(self.tmp, "two.yaml")
         with open(path, "w") as f:
             f.write("name: two\nN: 32\nspecimens: 1\nranks: 2\noptions: {pmax: 0.001, "
-                    "prep-max-steps: 100000, max-steps: 20000}\n"
+                    "prep-max-steps: 100000, max-steps: 20000, load-unfinished: true}\n"
                     "series:\n  one: {title: one, parameter: v0, samples: [F30V1Vm3]}\n")
         on_slurm, here = (os.path.join(self.tmp, f"{k}-2") for k in ("slurm", "local"))
         self.campaign(path, on_slurm, ("F30V1Vm3",), slurm=True)
