@@ -29,13 +29,17 @@ class LoadingMode:
     columns: tuple = ()   # state columns meaningful only in this mode
     figures: tuple = ()   # study figures of this mode beyond compression and coordination
     description: str = ""
-    capped: bool = False  # its cell has the strain-rate cap (imax): the stage's step budget
-                          # grows with the steps the cap needs (in.stage, --stage-strain)
+    capped: str = "0"     # in.stage's formula of whether its cell has the strain-rate cap:
+                          # the stage's step budget grows with the steps the cap needs
+                          # (in.stage, --stage-strain)
+    cap_limit: str = "0"  # in.stage's variable of the cap's I_max (for the step budget)
 
 
 MODES = (
-    LoadingMode("isotropic", "", "iso", "fix cell all wetgran/cell iso v_ptarget mass ${mcell}",
-                0, "P*", description="all three axes under P"),
+    LoadingMode("isotropic", "", "iso",
+                "fix cell all wetgran/cell iso v_ptarget mass ${mcell} ${isocap}", 0, "P*",
+                description="all three axes under P; with --iso-imax, I <= it",
+                capped="${isoimax}>0", cap_limit="isoimax"),
     LoadingMode("oedometric", "O", "oedo",
                 "fix cell all wetgran/cell x stress v_ptarget y fixed z fixed mass ${mcell} "
                 "imax ${imax} cap ${cap}", 1, "sigma_1*",
@@ -44,7 +48,7 @@ MODES = (
                          "yy_cap_ratio", "yy_tangential_ratio"),
                 figures=("k0", "lateral"),
                 description="x under stress sigma_1, y and z fixed, I <= --imax (--cap)",
-                capped=True),
+                capped="1", cap_limit="imax"),
 )
 BY_LETTER = {m.letter: m for m in MODES}
 BY_NAME = {m.name: m for m in MODES}
@@ -63,15 +67,17 @@ def letters_pattern():
 def block():
     """The lines of in.stage between BEGIN and END: the flag, the cell and whether it is
     capped, for each mode."""
-    lines = [BEGIN, "variable        oedo equal 0", "variable        capped equal 0"]
+    lines = [BEGIN, "variable        oedo equal 0", "variable        capped equal 0",
+             "variable        icap equal 0"]
     for k, m in enumerate(MODES):
         lines.append(f'{"if" if k == 0 else "elif"} "${{mode}} == {m.script}"'
                      f'{" then" if k == 0 else ""} &')
         lines.append(f'  "{m.cell}" &')
         if m.flag:
             lines.append(f'  "variable oedo equal {m.flag}" &')
-        if m.capped:
-            lines.append('  "variable capped equal 1" &')
+        if m.capped != "0":
+            lines.append(f'  "variable capped equal {m.capped}" &')
+            lines.append(f'  "variable icap equal ${{{m.cap_limit}}}" &')
     names = " or ".join(m.script for m in MODES)
     lines += ["else &", f"  \"print 'ERROR: mode must be {names}, not ${{mode}}'\" \"quit 1\"",
               END]

@@ -136,6 +136,10 @@ SETTINGS = (
             {"in.prepare": ("cohesionless",)}, choices=(0, 1), legacy=0),
     Setting("imax", float, 1e-3, "oedometric inertial number cap", _stage("imax"), above=0,
             modes=("oedometric",)),
+    Setting("iso_imax", float, 0.0,
+            "the isotropic cell's inertial-number cap, as the oedometric one (cap prescribed, "
+            "the stage's budget grown likewise); 0: none, the thesis' isotropic program",
+            _stage("isoimax"), minimum=0, legacy=0.0, modes=("isotropic",)),
     Setting("cap", str, "prescribed",
             "the inertial number of the cap: prescribed (the thesis', 4.2: from the prescribed "
             "axial stress and the strain rate relative to the length at the start of the "

@@ -1167,6 +1167,35 @@ class RollingResistance(unittest.TestCase):
 
 
 @unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class IsotropicCap(unittest.TestCase):
+    def test_iso_imax_caps_the_isotropic_cell(self):
+        # --iso-imax (issue 25, item 5): the isotropic stages' cell gets the oedometric
+        # cap (imax, cap prescribed) and the capped budget (in.stage); without it the cell
+        # of the thesis' isotropic program has none; refused for an oedometric sample and
+        # below 0
+        with tempfile.TemporaryDirectory() as tmp:
+            plain, capped = os.path.join(tmp, "plain"), os.path.join(tmp, "capped")
+            done = run_driver(["F30V1Vm3", "--out", plain, "--stop-after", "2"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            done = run_driver(["F30V1Vm3", "--out", capped, "--specimen", plain, "--iso-imax",
+                               "1e-3", "--stop-after", "2"] + SHORT)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            fix = re.compile(r"^fix cell all wetgran/cell iso v_ptarget mass \S+ *(.*)$", re.M)
+            for folder, rest in ((plain, ""), (capped, "imax 0.001 cap prescribed")):
+                with open(os.path.join(folder, "stages", "001.log")) as f:
+                    log = f.read()
+                self.assertEqual([m.strip() for m in fix.findall(log)
+                                  if not m.startswith("$")], [rest], folder)
+                budget = re.findall(r"^variable capsteps equal (\d+)", log, re.M)
+                self.assertEqual(bool(budget), bool(rest), folder)
+            for bad, message in ((["F30OV1Vm3", "--iso-imax", "1e-3"], "an option of isotropic"),
+                                 (["F30V1Vm3", "--iso-imax", "-1"], "--iso-imax")):
+                done = run_driver(bad + ["--out", os.path.join(tmp, "bad")] + SHORT)
+                self.assertEqual(done.returncode, 2, done.stdout + done.stderr)
+                self.assertIn(message, done.stderr)
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
 class Cohesionless(unittest.TestCase):
     def test_the_cohesionless_reference(self):
         # --cohesionless 1 (thesis Fig. 3.9b): the prepared specimen is the mixed gas at rest
