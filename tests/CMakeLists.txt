@@ -78,13 +78,19 @@ foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
   endif()
 endforeach()
 
-# tests of the Python tools (tools/*.py): tests/tools/test_*.py, one ctest entry each
+# tests of the Python tools (tools/*.py): tests/tools/test_*.py, one ctest entry each; their
+# LAMMPS runs take 4-5 times longer with the sanitizers (tools/sanitize.sh)
+if(WETGRAN_SANITIZE)
+  set(WETGRAN_TOOLS_TIMEOUT 2400)
+else()
+  set(WETGRAN_TOOLS_TIMEOUT 900)
+endif()
 file(GLOB WETGRAN_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
 foreach(_test ${WETGRAN_TOOL_TESTS})
   get_filename_component(_name ${_test} NAME_WE)
   add_test(NAME tools.${_name} COMMAND ${Python3_EXECUTABLE} ${_test}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-  set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT 900
+  set_tests_properties(tools.${_name} PROPERTIES LABELS tools TIMEOUT ${WETGRAN_TOOLS_TIMEOUT}
     ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};WETGRAN_LMP=$<TARGET_FILE:lmp>")
 endforeach()
 # the campaign tests run whole (small) campaigns through Snakemake, locally and on Slurm
