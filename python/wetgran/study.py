@@ -467,20 +467,27 @@ class Study:
 
     def adopt_specimen(self):
         """Stage 0 copied from --specimen (check_specimen() first)."""
-        src = self.check_specimen()
-        stage0 = lambda kind: os.path.join(src, "stages", f"000.{kind}")    # noqa: E731
         start = time.time()
-        # the row last: stage 0 counts as completed once its row exists
-        for source, target in [(os.path.join(src, "scales.csv"),
-                                os.path.join(self.out, "scales.csv"))] + [
-                (stage0(kind), self.path(0, kind))
-                for kind in ("restart", "grains.dump", "pairs.dump", "log", "row.csv")]:
+        self.copy_stages(self.check_specimen(), 0)
+        return time.time() - start
+
+    def copy_stages(self, src, last):
+        """Stages 0..LAST of the study folder SRC copied here, with its scales.csv: rows,
+        logs and dumps, the restarts of stages 0 and LAST (each stage's row last: a stage
+        counts as completed once its row exists)."""
+        os.makedirs(self.stages_dir, exist_ok=True)
+        copies = [(os.path.join(src, "scales.csv"), os.path.join(self.out, "scales.csv"))]
+        for n in range(last + 1):
+            kinds = ["grains.dump", "pairs.dump", "log"] + (
+                ["restart"] if n in (0, last) else []) + ["row.csv"]
+            copies += [(os.path.join(src, "stages", f"{n:03d}.{k}"), self.path(n, k))
+                       for k in kinds]
+        for source, target in copies:
             if os.path.exists(source):
                 tmp = f"{target}.tmp{os.getpid()}"
                 shutil.copyfile(source, tmp)
                 os.replace(tmp, target)
         self.copy_prepare_row()
-        return time.time() - start
 
     def check_specimen(self, quiet=False):
         """The study folder --specimen, checked: the same prepared specimen, loaded
@@ -585,23 +592,10 @@ class Study:
         return src, last
 
     def adopt_branch(self):
-        """Stages 0..j of --branch-from copied (check_branch() first): rows, logs and dumps,
-        the restarts of stages 0 and j (the row of each stage last)."""
+        """Stages 0..j of --branch-from copied (check_branch() first)."""
         src, last = self.check_branch()
         start = time.time()
-        os.makedirs(self.stages_dir, exist_ok=True)
-        copies = [(os.path.join(src, "scales.csv"), os.path.join(self.out, "scales.csv"))]
-        for n in range(last + 1):
-            kinds = ["grains.dump", "pairs.dump", "log"] + (
-                ["restart"] if n in (0, last) else []) + ["row.csv"]
-            copies += [(os.path.join(src, "stages", f"{n:03d}.{k}"), self.path(n, k))
-                       for k in kinds]
-        for source, target in copies:
-            if os.path.exists(source):
-                tmp = f"{target}.tmp{os.getpid()}"
-                shutil.copyfile(source, tmp)
-                os.replace(tmp, target)
-        self.copy_prepare_row()
+        self.copy_stages(src, last)
         steps = sum(self.row_value(n, "steps") for n in range(1, last + 1))
         wall = sum(self.row_value(n, "wall_s") for n in range(1, last + 1))
         self.say(f"branch: {last} stage(s) not run again ({int(steps)} steps, "
