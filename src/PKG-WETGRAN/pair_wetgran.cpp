@@ -391,7 +391,10 @@ void PairWetgran::find_rigid_and_frozen()
 
 /* ----------------------------------------------------------------------
    the mass of the rigid body of each owned grain (0 outside a body), sent
-   to the ghosts; at each neighbor build, where grains change ranks
+   to the ghosts; at each neighbor build, where grains change ranks and
+   fix pour or create_atoms add bodies, after the rigid fix's setup (as
+   pair gran/* take them). A rigid/small fix gives no arrays while its rank
+   owns no grains (an empty box before fix pour inserts molecules).
 ------------------------------------------------------------------------- */
 
 void PairWetgran::update_body_masses()
@@ -404,13 +407,20 @@ void PairWetgran::update_body_masses()
   const int nall = atom->nlocal + atom->nghost;
   std::fill(body_mass, body_mass + nall, 0.0);
   if (!fix_rigid) return;
+  const int nlocal = atom->nlocal;
   int dim = 0;
   const auto *body = static_cast<const int *>(fix_rigid->extract("body", dim));
   const auto *masstotal = static_cast<const double *>(fix_rigid->extract("masstotal", dim));
-  if (!body || !masstotal)
-    error->all(FLERR, "Pair wetgran: fix {} gives no body masses before its setup", fix_rigid->id);
-  for (int i = 0; i < atom->nlocal; i++)
-    if (body[i] >= 0) body_mass[i] = masstotal[body[i]];
+  if (nlocal > 0 && !body)
+    error->one(FLERR, "Pair wetgran: fix {} gives no rigid body of its grains before its setup",
+               fix_rigid->id);
+  for (int i = 0; i < nlocal; i++) {
+    if (body[i] < 0) continue;
+    if (!masstotal)
+      error->one(FLERR, "Pair wetgran: fix {} gives no body masses before its setup",
+                 fix_rigid->id);
+    body_mass[i] = masstotal[body[i]];
+  }
   comm->forward_comm(this);
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,48 @@ std::vector<double> dimer_impact(bool stock, const std::string &rigid)
   s.cmd("run " + std::to_string(STEPS));
   EXPECT_GT(s.eval("x[3]-x[2]"), D) << "the grains must have separated";
   EXPECT_NEAR(s.eval("vx[1]"), s.eval("vx[2]"), 1e-12 * V0) << "the dimer moves as one body";
+  return {s.eval("vx[2]"), s.eval("vx[3]")};
+}
+
+// A rigid/small fix in a box that is empty in a first run, as where fix pour inserts molecules
+// into an empty box (LAMMPS' examples/pour/in.pour.2d.molecule), then two rigid dimers
+// (molecule template, grains just apart) meeting end on at relative speed V0; returns their
+// velocities after the impact
+std::vector<double> dimers_inserted_later(bool stock)
+{
+  Sim s;
+  const double box = 20 * D;
+  const double m = grain_mass(D);
+  const double a = 0.5005 * D;    // the grains' distance from the dimer's centre
+  const std::string mol = ::testing::TempDir() + "parity_dimer.mol";
+  std::ofstream(mol) << "# two grains on the x axis\n\n2 atoms\n\nCoords\n\n1 " << num(-a)
+                     << " 0 0\n2 " << num(a) << " 0 0\n\nTypes\n\n1 1\n2 1\n\nDiameters\n\n1 "
+                     << num(D) << "\n2 " << num(D) << "\n\nMasses\n\n1 " << num(m) << "\n2 "
+                     << num(m) << "\n";
+  s.cmds("units si\natom_style sphere\natom_modify map array\nboundary p p p\n"
+         "fix prop all property/atom mol ghost yes\n");
+  s.cmd("comm_modify vel yes cutoff " + num(4 * D));    // the ghosts hold whole dimers
+  s.cmd("region box block " + num(-box) + " " + num(box) + " " + num(-box) + " " + num(box) + " " +
+        num(-box) + " " + num(box));
+  s.cmd("create_box 1 box");
+  s.cmd("neighbor " + num(0.1 * D) + " bin");
+  s.cmd("timestep " + num(DT));
+  s.cmd("molecule dimer " + mol);
+  linear_pair(s, stock, m);    // body 2m against body 2m
+  s.cmd("fix bodies all rigid/small molecule mol dimer");
+  s.cmd("run 10");    // no grain yet
+  // the facing grains 1.5e-13 apart: they meet half a step after the start
+  const double centre = 0.5 * D + a + 0.75e-13;
+  s.cmd("create_atoms 0 single " + num(-centre) + " 0 0 mol dimer 4721 rotate 0 0 0 1 units box");
+  s.cmd("create_atoms 0 single " + num(centre) + " 0 0 mol dimer 4721 rotate 0 0 0 1 units box");
+  // create_atoms adds no bodies to a rigid/small fix (fix pour does): the fix anew
+  s.cmds("unfix bodies\nfix bodies all rigid/small molecule\ngroup left id 1 2\n"
+         "group right id 3 4\ncompute_modify thermo_temp extra/dof 0\n");
+  s.cmd("velocity left set " + num(0.5 * V0) + " 0 0");
+  s.cmd("velocity right set " + num(-0.5 * V0) + " 0 0");
+  s.cmd("run " + std::to_string(STEPS));
+  EXPECT_GT(s.eval("x[3]-x[2]"), D) << "the dimers must have separated";
+  EXPECT_NEAR(s.eval("vx[1]"), s.eval("vx[2]"), 1e-12 * V0) << "each dimer moves as one body";
   return {s.eval("vx[2]"), s.eval("vx[3]")};
 }
 
@@ -230,4 +273,21 @@ TEST(Parity, TwoDimensionalEquilibriumOfABridgedContact)
   const double expected = std::pow(3 * F0 / (etilde * std::sqrt(D)), 2.0 / 3.0);
   EXPECT_NEAR(D - s.eval("x[2]-x[1]"), expected, 1e-6 * expected);
   EXPECT_NEAR(s.eval("vx[2]-vx[1]"), 0.0, 1e-12);
+}
+
+// A rigid/small fix without grains (it has no body arrays while its rank owns none) in a first
+// run, then bodies: the damping of two dimers meeting end on takes the
+// reduced mass of the two bodies, (2m)(2m)/(4m) = m, as pair gran/hooke/history does; with the
+// grains' own masses it would be m/2, and the restitution exp(-pi zeta') with zeta' =
+// zeta/sqrt(2)
+TEST(Parity, RigidMoleculesInsertedIntoAnEmptyBox)
+{
+  const double m = grain_mass(D);
+  const double expected = linear_restitution(2 * ZETA * std::sqrt(m * KN), m);
+  const auto v = dimers_inserted_later(false);
+  EXPECT_NEAR((v[1] - v[0]) / V0, expected, 2e-3 * expected);
+  EXPECT_NEAR(v[0] + v[1], 0.0, 1e-9 * V0) << "momentum of two equal bodies";
+  const auto stock = dimers_inserted_later(true);
+  EXPECT_NEAR(v[0], stock[0], 1e-9 * V0) << "pair gran/hooke/history";
+  EXPECT_NEAR(v[1], stock[1], 1e-9 * V0) << "pair gran/hooke/history";
 }
