@@ -392,9 +392,9 @@ void PairWetgran::find_rigid_and_frozen()
 /* ----------------------------------------------------------------------
    the mass of the rigid body of each owned grain (0 outside a body), sent
    to the ghosts; at each neighbor build, where grains change ranks and
-   fix pour or create_atoms add bodies, after the rigid fix's setup (as
-   pair gran/* take them). A rigid/small fix gives no arrays while its rank
-   owns no grains (an empty box before fix pour inserts molecules).
+   fix pour adds bodies, after the rigid fix's setup (as pair
+   gran/hooke/history takes them). A rigid/small fix gives no arrays while
+   its rank owns no grains (an empty box before fix pour inserts molecules).
 ------------------------------------------------------------------------- */
 
 void PairWetgran::update_body_masses()
