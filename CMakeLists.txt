@@ -57,16 +57,13 @@ file(GLOB WETGRAN_SOURCES CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/[^.]*.cpp)
 file(GLOB WETGRAN_STYLE_HEADERS CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/pair_*.h
   ${WETGRAN_PACKAGE_DIR}/fix_*.h ${WETGRAN_PACKAGE_DIR}/compute_*.h)
 
-# the style list shared by the plugin and the compiled-in build
+# the style list of the plugin (written below, with pair wetgran/omp where it is built)
 set(_style_includes "")
 foreach(_header ${WETGRAN_STYLE_HEADERS})
   get_filename_component(_name ${_header} NAME)
   string(APPEND _style_includes "#include \"${_name}\"\n")
 endforeach()
 set(WETGRAN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
-file(WRITE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp "${_style_includes}")
-file(COPY_FILE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp
-  ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h ONLY_IF_DIFFERENT)
 
 # --- the plugin -------------------------------------------------------------
 add_library(wetgranplugin MODULE ${WETGRAN_SOURCES} ${WETGRAN_PACKAGE_DIR}/plugin/wetgranplugin.cpp)
@@ -82,6 +79,38 @@ if(WETGRAN_SANITIZE)
   target_compile_options(wetgranplugin PRIVATE ${WETGRAN_SANITIZE_OPTIONS} -g)
   target_link_options(wetgranplugin PRIVATE ${WETGRAN_SANITIZE_OPTIONS})
 endif()
+
+# --- pair wetgran/omp in the plugin ---------------------------------------------
+# src/PKG-WETGRAN/OPENMP needs the OPENMP package of the LAMMPS the plugin is loaded into
+# (its ThrOMP and FixOMP): on where the stock build (LAMMPS_BINARY_DIR) has it
+set(_stock_openmp OFF)
+if(LAMMPS_BINARY_DIR AND EXISTS "${LAMMPS_BINARY_DIR}/CMakeCache.txt")
+  file(STRINGS "${LAMMPS_BINARY_DIR}/CMakeCache.txt" _stock_openmp_line REGEX "^PKG_OPENMP:BOOL=")
+  if(_stock_openmp_line MATCHES "=(ON|on|TRUE|true|1)$")
+    set(_stock_openmp ON)
+  endif()
+endif()
+option(WETGRAN_PLUGIN_OPENMP
+  "Put pair wetgran/omp into the plugin (the LAMMPS it is loaded into needs the OPENMP package)"
+  ${_stock_openmp})
+set(WETGRAN_OPENMP_DIR ${WETGRAN_PACKAGE_DIR}/OPENMP)
+file(GLOB WETGRAN_OPENMP_SOURCES CONFIGURE_DEPENDS ${WETGRAN_OPENMP_DIR}/[^.]*.cpp)
+file(GLOB WETGRAN_OPENMP_STYLE_HEADERS CONFIGURE_DEPENDS ${WETGRAN_OPENMP_DIR}/pair_*.h)
+if(WETGRAN_PLUGIN_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_sources(wetgranplugin PRIVATE ${WETGRAN_OPENMP_SOURCES})
+  target_include_directories(wetgranplugin PRIVATE ${WETGRAN_OPENMP_DIR} ${LAMMPS_SOURCE_DIR}/OPENMP)
+  target_compile_definitions(wetgranplugin PRIVATE WETGRAN_PLUGIN_OPENMP)
+  target_link_libraries(wetgranplugin PRIVATE OpenMP::OpenMP_CXX)
+  foreach(_header ${WETGRAN_OPENMP_STYLE_HEADERS})
+    get_filename_component(_name ${_header} NAME)
+    string(APPEND _style_includes "#include \"${_name}\"\n")
+  endforeach()
+endif()
+message(STATUS "WETGRAN plugin: pair wetgran/omp ${WETGRAN_PLUGIN_OPENMP}")
+file(WRITE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp "${_style_includes}")
+file(COPY_FILE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp
+  ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h ONLY_IF_DIFFERENT)
 
 # --- LAMMPS with WETGRAN compiled in ------------------------------------------
 if(WETGRAN_BUILD_LMP)

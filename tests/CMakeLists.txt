@@ -18,8 +18,14 @@ file(GLOB WETGRAN_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/
 add_executable(wetgran_unit_tests unit/main.cpp unit/wetgran_fixture.cpp ${WETGRAN_UNIT_TESTS})
 target_include_directories(wetgran_unit_tests PRIVATE ${LAMMPS_SOURCE_DIR} ${WETGRAN_PACKAGE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+# test_omp.cpp: pair wetgran/omp exists exactly where the compiled-in LAMMPS has OPENMP
+if(PKG_OPENMP)
+  set(_wetgran_test_openmp 1)
+else()
+  set(_wetgran_test_openmp 0)
+endif()
 target_compile_definitions(wetgran_unit_tests PRIVATE LAMMPS_SMALLBIG ${WETGRAN_DEFINITIONS}
-  WETGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  WETGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" WETGRAN_LAMMPS_OPENMP=${_wetgran_test_openmp})
 target_link_libraries(wetgran_unit_tests PRIVATE lammps GTest::gtest MPI::MPI_CXX)
 if(WETGRAN_SANITIZE)
   target_compile_options(wetgran_unit_tests PRIVATE ${WETGRAN_SANITIZE_OPTIONS} -g)
@@ -64,6 +70,11 @@ if(WETGRAN_SANITIZE AND WETGRAN_STOCK_LMP)
     OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   set(WETGRAN_STOCK_LMP ${CMAKE_BINARY_DIR}/stock-lmp-sanitize)
 endif()
+# where LAMMPS has OPENMP, each example also runs with -sf omp on 2 threads
+set(_example_omp "")
+if(PKG_OPENMP)
+  set(_example_omp --omp 2)
+endif()
 file(GLOB WETGRAN_EXAMPLE_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/examples/*)
 foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
   if(EXISTS ${_dir}/regression.json)
@@ -71,7 +82,7 @@ foreach(_dir ${WETGRAN_EXAMPLE_DIRS})
     add_test(NAME example.${_name}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_examples.py
         --lmp $<TARGET_FILE:lmp> --stock-lmp "${WETGRAN_STOCK_LMP}"
-        --plugin $<TARGET_FILE:wetgranplugin> --mpirun ${MPIEXEC_EXECUTABLE}
+        --plugin $<TARGET_FILE:wetgranplugin> --mpirun ${MPIEXEC_EXECUTABLE} ${_example_omp}
         --workdir ${CMAKE_BINARY_DIR}/test-runs/${_name} ${_dir})
     set_tests_properties(example.${_name} PROPERTIES ENVIRONMENT "${WETGRAN_TEST_ENV}"
       LABELS example TIMEOUT 900)

@@ -10,12 +10,13 @@ this machine or on a Slurm cluster, ending in the comparative figures of each se
     wetgran_campaign.py figures  DIR                        ensembles and series figures
 
 Size options (override the campaign file, e.g. to fit a machine): --N N, --specimens S,
---ranks K, --pmax P, --series a,b (only these series), --set KEY=VALUE (an option of every
+--ranks K, --threads T, --pmax P, --series a,b (only these series), --set KEY=VALUE (an option of every
 run, as under options:).
 
 A campaign file (YAML; campaigns/*.yaml, doc/campaigns.md) names the campaign, the size of
 every specimen (N grains), the specimens per sample (seeds 1..S), the protocol preset and
-the MPI ranks of each run, further options of tools/wetgran_study.py for every run, the
+the MPI ranks of each run and the OpenMP threads of each rank (pair wetgran/omp),
+further options of tools/wetgran_study.py for every run, the
 Slurm resources of a run (runtime in minutes, mem_mb), and its series: for each, a title,
 the parameter that varies along it (phi0, v0, vm, mur, mode or poly) and its samples.
 
@@ -25,10 +26,11 @@ DIR/runs/SAMPLE/seed<k> (resumable; its study.json guards the settings). Snakema
 seed<k>/run.json), reruns what failed or was interrupted, and aggregates: the ensemble of
 each sample (tools/wetgran_ensemble.py: DIR/runs/SAMPLE/ensemble.csv, members.csv) and the
 figures of each series (tools/wetgran_series.py: DIR/series/NAME/). Locally `--cores C`
-runs C / K runs at once; `--slurm` submits one Slurm job per run (mpirun -np K inside) via
-Snakemake's Slurm executor. Every finished or failed run writes one line to the terminal and
-to DIR/progress.log; at the end (and with `status`) DIR/summary.md lists done, running,
-failed and left runs, the core-hours spent and an estimate of the core-hours left.
+runs C / (K x T) runs at once (K ranks of T threads each); `--slurm` submits one Slurm job
+per run (mpirun -np K inside, T CPUs per task) via Snakemake's Slurm executor. Every
+finished or failed run writes one line to the terminal and to DIR/progress.log; at the end
+(and with `status`) DIR/summary.md lists done, running, failed and left runs, the
+core-hours spent and an estimate of the core-hours left.
 """
 
 import argparse
@@ -62,8 +64,8 @@ from .series import PARAMETERS
 
 SNAKEFILE = os.path.join(paths.CAMPAIGNS, "Snakefile")
 
-KEYS = ("name", "description", "N", "specimens", "preset", "ranks", "options", "cluster",
-        "series")
+KEYS = ("name", "description", "N", "specimens", "preset", "ranks", "threads", "options",
+        "cluster", "series")
 REQUIRED = ("name", "N", "specimens", "series")
 SERIES_KEYS = ("title", "parameter", "samples")
 CLUSTER_KEYS = ("runtime", "mem_mb", "partition", "account")
@@ -160,6 +162,11 @@ class Campaign:
             raise CampaignError(f"{source}: preset '{self.preset}' is not one of "
                                 f"{', '.join(sorted(settings.PRESETS))}")
         self.ranks = _positive_int(f"{source}: ranks", spec.get("ranks", 1))
+        # OpenMP threads per rank (pair wetgran/omp); a run takes ranks x threads cores
+        self.threads = _positive_int(f"{source}: threads", spec.get("threads", 1))
+        self.cores_per_run = self.ranks * self.threads
+        self.layout = f"{self.ranks} rank(s)" + (f" x {self.threads} threads"
+                                                  if self.threads > 1 else "")
         self.options = dict(spec.get("options") or {})
         option_argv(self.options, f"{source}: options")    # refuses unknown or managed keys
         cluster = dict(spec.get("cluster") or {})
@@ -271,6 +278,7 @@ class Campaign:
         return ([sample, "--N", str(self.N), "--seed", str(seed), "--out", out,
                  "--preset", self.preset, "--np", str(self.ranks), "--no-figures",
                  "--dumps", ",".join(f"{p:g}" for p in dumps)]
+                + (["--threads", str(self.threads)] if self.threads > 1 else [])
                 + (["--specimen", specimen] if specimen else [])
                 + option_argv(self.options, mode=parse_name(sample).mode))
 
@@ -305,11 +313,12 @@ class Campaign:
     def resolved(self):
         return {"name": self.name, "description": self.description, "N": self.N,
                 "specimens": self.specimens, "preset": self.preset, "ranks": self.ranks,
-                "options": self.options, "cluster": self.cluster, "series": self.series}
+                "threads": self.threads, "options": self.options, "cluster": self.cluster, "series": self.series}
 
-    def threads(self, route):
-        """Cores of a run as Snakemake counts them (on Slurm the ranks are MPI tasks)."""
-        return 1 if route == "slurm" else self.ranks
+    def cores(self, route):
+        """Cores of a run as Snakemake counts them (on Slurm the ranks are MPI tasks, each
+        with its threads as CPUs per task)."""
+        return 1 if route == "slurm" else self.cores_per_run
 
     def resources(self, route):
         res = {"runtime": self.cluster["runtime"], "mem_mb": self.cluster["mem_mb"]}
@@ -323,6 +332,8 @@ class Campaign:
             # singleton, which a PMIx srun step does not allow twice)
             res["mpi"] = "mpirun"
             res["tasks"] = self.ranks
+            if self.threads > 1:
+                res["cpus_per_task"] = self.threads
         return res
 
 
@@ -360,14 +371,16 @@ def campaign_path(name):
     return path
 
 
-def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None, settings=()):
+def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None, settings=(),
+         threads=None):
     """The Campaign of a file with the size overrides and --set KEY=VALUE options applied."""
     path = campaign_path(path)
     spec = read_spec(path)
     if not isinstance(spec, dict):
         raise CampaignError(f"{path}: a campaign is a mapping of {', '.join(KEYS)}")
     spec = dict(spec)
-    for key, value in (("N", N), ("specimens", specimens), ("ranks", ranks)):
+    for key, value in (("N", N), ("specimens", specimens), ("ranks", ranks),
+                       ("threads", threads)):
         if value is not None:
             spec[key] = value
     extra = dict(settings)
@@ -387,7 +400,9 @@ def load(path, N=None, specimens=None, ranks=None, pmax=None, series=None, setti
 
 
 # settings that every run of a campaign folder shares (a folder resumes only with them)
-FIXED = ("name", "N", "preset", "ranks", "options")
+FIXED = ("name", "N", "preset", "ranks", "threads", "options")
+# their values in a campaign.json written before they existed
+FIXED_LEGACY = {"threads": 1}
 
 
 def claim(campaign, out):
@@ -399,6 +414,7 @@ def claim(campaign, out):
     if os.path.exists(path):
         with open(path) as f:
             theirs = json.load(f)
+        theirs = {**FIXED_LEGACY, **theirs}
         diff = [f"  {k}: {theirs.get(k)!r} there, {mine[k]!r} here" for k in FIXED
                 if theirs.get(k) != mine[k]]
         if diff:
@@ -443,9 +459,10 @@ def adopted_specimen(folder):
         return None
 
 
-def run_cost(folder, ranks):
+def run_cost(folder, cores):
     """Steps, wall seconds and core-hours spent so far in one run's folder (a preparation
-    taken from another folder, --specimen, is that folder's cost: none here)."""
+    taken from another folder, --specimen, is that folder's cost: none here); cores: of one
+    run, ranks x threads."""
     adopted = adopted_specimen(folder)
     prep = [] if adopted else _rows(os.path.join(folder, "prepare.csv"))
     states = _rows(os.path.join(folder, "states.csv"))
@@ -458,7 +475,7 @@ def run_cost(folder, ranks):
     return {"prepared": prepared, "adopted": adopted, "preparation_steps": int(prep_steps),
             "preparation_wall_s": prep_wall, "stages": len(states), "stage_steps": int(steps),
             "stage_wall_s": wall, "states_eq": sum(map(we.in_equilibrium, states)),
-            "core_hours": (prep_wall + wall) * ranks / 3600}
+            "core_hours": (prep_wall + wall) * cores / 3600}
 
 
 def _progress(out, line):
@@ -502,7 +519,7 @@ def run_one(out, sample, seed, prepare=False):
         argv = campaign.study_argv(sample, seed, folder)
     start = time.time()
     rc, tail, message = _study(argv)
-    cost = run_cost(folder, campaign.ranks)
+    cost = run_cost(folder, campaign.cores_per_run)
     cost.update(sample=sample, seed=seed, ranks=campaign.ranks, N=campaign.N,
                 wall_s=time.time() - start, returncode=rc, host=socket.gethostname(),
                 slurm_job=os.environ.get("SLURM_JOB_ID"))
@@ -571,7 +588,7 @@ def prepare_one(campaign, out, sample, seed, folder, marks):
         rc, tail, message = _study(campaign.run_argv(out, sample, seed) + ["--stop-after", "1"])
         os.remove(marks["running"])
         if rc or not os.path.exists(os.path.join(folder, "stages", "000.row.csv")):
-            cost = dict(run_cost(folder, campaign.ranks), sample=sample, seed=seed,
+            cost = dict(run_cost(folder, campaign.cores_per_run), sample=sample, seed=seed,
                         preparation_only=True, wall_s=time.time() - start, returncode=rc,
                         host=socket.gethostname(), slurm_job=os.environ.get("SLURM_JOB_ID"),
                         error=tail[-8:])
@@ -581,7 +598,7 @@ def prepare_one(campaign, out, sample, seed, folder, marks):
             _progress(out, f"FAILED {label} preparation (exit {rc}): {why}; log: "
                           f"{os.path.join(out, 'logs', f'{sample}-seed{seed}-prepare.log')}")
             return rc or 1
-    cost = run_cost(folder, campaign.ranks)
+    cost = run_cost(folder, campaign.cores_per_run)
     record = {"sample": sample, "seed": seed, "for": takers,
               "preparation_steps": cost["preparation_steps"],
               "preparation_wall_s": cost["preparation_wall_s"],
@@ -617,7 +634,7 @@ def measured_rates(out):
     # every run of the folder, also of series no longer in its campaign.json
     for folder in sorted(glob.glob(paths.campaign_run_folder(out, "*", "*"))):
         sample = os.path.basename(os.path.dirname(folder))
-        c = run_cost(folder, campaign.ranks)
+        c = run_cost(folder, campaign.cores_per_run)
         k = classes.setdefault(sample_class(sample), {"prep": [], "steps": 0, "stages": 0})
         if c["prepared"] and not c["adopted"]:
             k["prep"].append(c["preparation_steps"])
@@ -640,7 +657,7 @@ def measured_rates(out):
                         for name, k in classes.items() if k["stages"]},
             "N": campaign.N,
             "source": f"measured in {out} ({len(prep)} preparations, {stages} stages, "
-                      f"N = {campaign.N}, {campaign.ranks} rank(s))"}
+                      f"N = {campaign.N}, {campaign.layout})"}
 
 
 def run_hours(campaign, rates, sample, stages_done=0, prepared=False):
@@ -652,14 +669,14 @@ def run_hours(campaign, rates, sample, stages_done=0, prepared=False):
         prepared = True
     steps = (0 if prepared else r["preparation_steps"]) + r["stage_steps"] * max(
         campaign.stages(sample) - stages_done, 0)
-    eff = 1.0 if campaign.ranks == 1 else rates["two_rank_efficiency"]
+    eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
     return steps * campaign.N / (rates["grain_steps_per_core_s"] * eff) / 3600
 
 
 def preparation_hours(campaign, rates, sample):
     """Core-hours of one preparation of SAMPLE at the rates."""
     r = rates.get("classes", {}).get(sample_class(sample), rates)
-    eff = 1.0 if campaign.ranks == 1 else rates["two_rank_efficiency"]
+    eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
     return r["preparation_steps"] * campaign.N / (rates["grain_steps_per_core_s"] * eff) / 3600
 
 
@@ -674,16 +691,16 @@ def estimate(campaign, rates=None):
     saved = sum(preparation_hours(campaign, rates, x) for x, _ in takers) * campaign.specimens
     lines = [f"campaign {campaign.name}: {len(campaign.series)} series, "
              f"{len(campaign.samples)} samples x {campaign.specimens} specimens = "
-             f"{len(campaign.runs())} runs of N = {campaign.N} on {campaign.ranks} rank(s), "
+             f"{len(campaign.runs())} runs of N = {campaign.N} on {campaign.layout}, "
              f"preset {campaign.preset}",
-             f"estimated cost: {total:.1f} core-hours ({total / campaign.ranks:.1f} hours of "
-             f"{campaign.ranks}-rank runs one after another); a run: "
+             f"estimated cost: {total:.1f} core-hours ({total / campaign.cores_per_run:.1f} "
+             f"hours of {campaign.cores_per_run}-core runs one after another); a run: "
              f"{min(per_sample.values()):.2f} - {max(per_sample.values()):.2f} core-hours",
              f"rates: {rates['source']}: {rates['grain_steps_per_core_s']:.3g} grain-steps "
              f"per core-second, {rates['preparation_steps']:.3g} steps per preparation, "
              f"{rates['stage_steps']:.3g} per stage"
              + (f", 2-rank efficiency {rates['two_rank_efficiency']:g}"
-                if campaign.ranks > 1 else "")
+                if campaign.cores_per_run > 1 else "")
              + "".join(f"; {name}: {k['preparation_steps']:.3g} per preparation, "
                        f"{k['stage_steps']:.3g} per stage"
                        for name, k in sorted(rates.get("classes", {}).items())),
@@ -711,7 +728,7 @@ def status(out):
     limited = []
     for sample, seed in campaign.runs():
         folder = run_dir(out, sample, seed)
-        cost = run_cost(folder, campaign.ranks)
+        cost = run_cost(folder, campaign.cores_per_run)
         spent += cost["core_hours"]
         if os.path.exists(os.path.join(folder, "run.json")):
             state["done"].append((sample, seed))
@@ -752,7 +769,7 @@ def report(out):
     n = len(campaign.runs())
     lines = [f"# Campaign {campaign.name} ({out})", "",
              f"{campaign.description}; N = {campaign.N}, {campaign.specimens} specimens per "
-             f"sample, preset {campaign.preset}, {campaign.ranks} rank(s) per run.", "",
+             f"sample, preset {campaign.preset}, {campaign.layout} per run.", "",
              f"- runs: {n}: {len(state['done'])} done, {len(state['running'])} running, "
              f"{len(state['failed'])} failed, {len(state['left'])} left",
              f"- core-hours so far: {spent:.3f}; estimated left: {left:.3f} "
@@ -928,6 +945,7 @@ def main(argv=None, prog="wetgran_campaign.py"):
         p.add_argument("--N", type=int, help="grains per specimen (overrides the file)")
         p.add_argument("--specimens", type=int, help="specimens (seeds 1..S) per sample")
         p.add_argument("--ranks", type=int, help="MPI ranks per run")
+        p.add_argument("--threads", type=int, help="OpenMP threads per rank")
         p.add_argument("--pmax", type=float, help="largest P* of every run")
         p.add_argument("--series", help="only these series (comma-separated names)")
         p.add_argument("--set", dest="settings", action="append", default=[],
@@ -969,7 +987,7 @@ def main(argv=None, prog="wetgran_campaign.py"):
                 print(report(args.out)[0], end="")
             return 0
         campaign = load(args.campaign, args.N, args.specimens, args.ranks, args.pmax,
-                        args.series, args.settings)
+                        args.series, args.settings, args.threads)
         if args.command == "check":
             print(f"{campaign.source}: campaign {campaign.name}, {len(campaign.series)} series,"
                   f" {len(campaign.samples)} samples, {len(campaign.runs())} runs")

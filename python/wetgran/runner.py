@@ -247,6 +247,42 @@ def command(lmp, script, variables=None, log=None, screen=None, echo=None, nocit
     return list(prefix) + cmd
 
 
+def thread_args(threads):
+    """The LAMMPS switches of `threads` OpenMP threads per rank: every style with an /omp
+    variant (pair wetgran/omp, fix nve/sphere/omp) takes them; none for one thread."""
+    return ["-sf", "omp", "-pk", "omp", str(threads)] if threads > 1 else []
+
+
+def mpi_binding(np, threads, oversubscribe=False):
+    """Open MPI's options for np ranks of `threads` threads each: each rank bound to its
+    own `threads` cores (--map-by slot:PE=T), so that ranks x threads fit the cores."""
+    out = ["--oversubscribe"] if oversubscribe else []
+    if np > 1 and threads > 1:
+        out += ["--map-by", f"slot:PE={threads}", "--bind-to", "core"]
+    return out
+
+
+_STYLES = {}
+
+
+def has_style(lmp, kind, name):
+    """Whether the LAMMPS binary lists the style in its `-h` output (cached per binary)."""
+    if lmp not in _STYLES:
+        text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              text=True).stdout
+        found, current = {}, None
+        for line in text.splitlines():
+            header = re.match(r"^\* (\w+) styles", line)
+            if header:
+                current = found.setdefault(header.group(1).lower(), set())
+            elif line.startswith(("*", "-")):
+                current = None
+            elif current is not None:
+                current.update(line.split())
+        _STYLES[lmp] = found
+    return name in _STYLES[lmp].get(kind, set())
+
+
 # ------------------------------------------------------------------------------ the outcome
 
 def error_tail(text, lines=ERROR_TAIL_LINES):

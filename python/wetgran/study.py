@@ -179,6 +179,10 @@ def differences(theirs, mine, form=RECORDED, skip=(), show=repr, name=str):
                                                      mine=show(mine.get(k))) for k in keys)
 
 
+# the run settings of a manifest written before they existed: their value then
+RUN_LEGACY = {"threads": 1}
+
+
 def check_settings(manifest, mine, what):
     """Records the settings in the manifest file, or checks them against the recorded ones:
     StudyError listing every difference (a folder resumes only with the same command)."""
@@ -186,7 +190,7 @@ def check_settings(manifest, mine, what):
         _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
         return
     with open(manifest) as f:
-        theirs = {**settings.legacy_values(), **json.load(f)}
+        theirs = {**settings.legacy_values(), **RUN_LEGACY, **json.load(f)}
     lines = differences(theirs, mine)
     if lines:
         raise StudyError(f"{os.path.dirname(manifest)} holds {what} with other settings:\n"
@@ -276,7 +280,7 @@ class Study:
     def settings(self):
         a = self.args
         return {"sample": self.sample.name, "cells": a.cells, "N": 4 * a.cells ** 3,
-                "np": a.np, "pmin": a.pmin, "pmax": a.pmax, "loops": [list(x) for x in a.loops],
+                "np": a.np, "threads": a.threads, "pmin": a.pmin, "pmax": a.pmax, "loops": [list(x) for x in a.loops],
                 "dry_at": a.dry_at, **settings.manifest(a), "seed": a.seed, "dumps": a.dumps,
                 "vars": dict(sorted(a.var.items())),
                 "specimen": os.path.abspath(a.specimen) if a.specimen else None,
@@ -341,7 +345,8 @@ class Study:
         a = self.args
         cmd = wl.command(a.lmp, os.path.join(STUDY, script), variables, log=log,
                          screen="none", np=a.np, mpirun=a.mpirun,
-                         mpi_args=["--oversubscribe"] if a.oversubscribe else [])
+                         mpi_args=wl.mpi_binding(a.np, a.threads, a.oversubscribe),
+                         args=wl.thread_args(a.threads))
         # LAMMPS (or mpirun) stays in the driver's process group (Ctrl-C stops both) and gets
         # SIGTERM when the driver dies, also by SIGKILL (Linux prctl PR_SET_PDEATHSIG)
         try:
@@ -413,12 +418,15 @@ class Study:
         """What determines the prepared specimen: every variable the driver passes to
         in.prepare (the sample's, the size and seed, the settings that reach in.prepare, the
         E factor of the preparation, the --var values in.prepare uses) but those of its
-        outputs, and the number of ranks (the aggregation is chaotic: 1 and 2 ranks part)."""
+        outputs, and the number of ranks and threads (the aggregation is chaotic: 1 and 2
+        ranks part, and so do 1 and 2 threads, which sum the forces in another order)."""
         placeholders = dict.fromkeys(OUTPUTS, "-")
         v = dict(self.lammps_vars("in.prepare"), **self.prepare_vars(placeholders, "-",
                                                                       self.efac))
         out = {k: x for k, x in v.items() if k not in self.PREPARE_OUTPUTS}
         out["np (MPI ranks)"] = str(self.args.np)
+        if self.args.threads > 1:
+            out["threads (OpenMP per rank)"] = str(self.args.threads)
         return out
 
     @staticmethod
@@ -1003,6 +1011,8 @@ def parser(prog=PROGS[1]):
     size.add_argument("--cells", type=int, help="FCC cells per edge, N = 4 n^3 (default 3)")
     size.add_argument("--N", type=int, help="number of grains, 4 n^3 (32, 108, 256, 500, ...)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks (1; mpirun -np K when K > 1)")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="OpenMP threads per rank (1): pair wetgran/omp, -sf omp -pk omp T")
     ap.add_argument("--pmin", type=float, default=1e-3, help="first and last P* (1e-3)")
     ap.add_argument("--pmax", type=float, help="largest P* (1e4; 1e3 for R samples)")
     ap.add_argument("--loops", type=_loops, default=[],
@@ -1018,7 +1028,8 @@ def parser(prog=PROGS[1]):
     ap.add_argument("--seed", type=int, default=1, help="specimen seed: diameters, velocities (1)")
     ap.add_argument("--seeds", help="an ensemble: one specimen per seed ('1-8', '1,3,5'), each "
                                     "in DIR/seed<k>, aggregated in DIR/ensemble.csv")
-    ap.add_argument("--jobs", type=int, help="ensemble members run at once (cores / --np)")
+    ap.add_argument("--jobs", type=int,
+                    help="ensemble members run at once (cores / (--np x --threads))")
     ap.add_argument("--var", type=_var, action="append", default=[], metavar="NAME=VALUE",
                     help="any other LAMMPS variable of examples/study (e.g. mu=0.5)")
     ap.add_argument("--dumps", default="all",
@@ -1088,8 +1099,13 @@ def main(argv=None, prog="wetgran_study.py"):
         seeds = parse_seeds(args.seeds) if args.seeds else None
         kind = "ensemble" if seeds else "study"
         args.out = args.out or f"{kind}-{sample.name}-N{4 * args.cells ** 3}"
+        if args.threads < 1:
+            raise StudyError(f"--threads must be 1 or more, got {args.threads}")
+        if args.threads > 1 and not wl.has_style(args.lmp, "pair", "wetgran/omp"):
+            raise StudyError(f"--threads {args.threads}: {args.lmp} has no pair wetgran/omp "
+                             "(a LAMMPS without the OPENMP package); use --threads 1")
         if args.jobs is None:
-            args.jobs = max(1, (os.cpu_count() or 1) // args.np)
+            args.jobs = max(1, (os.cpu_count() or 1) // (args.np * args.threads))
         if args.jobs < 1:
             raise StudyError(f"--jobs must be 1 or more, got {args.jobs}")
         study = Study(args, sample)

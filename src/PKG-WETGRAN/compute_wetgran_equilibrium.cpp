@@ -144,10 +144,10 @@ void ComputeWetgranEquilibrium::init()
   mass = total[2] > 0.0 ? total[1] / total[2] : 0.0;
 
   // F_0 = pi d Gamma cos(theta) of the first wet type pair of pair wetgran (alone or the one
-  // wetgran sub-style of hybrid; pair_match() with exact = 1 compares names, no regex)
+  // wetgran sub-style of hybrid)
   f0 = f0_user;
   if (f0 == 0.0) {
-    auto *pair = dynamic_cast<PairWetgran *>(force->pair_match("wetgran", 1, 0));
+    auto *pair = PairWetgran::find(force);
     if (pair) {
       for (int i = 1; i <= atom->ntypes && f0 == 0.0; i++)
         for (int j = i; j <= atom->ntypes && f0 == 0.0; j++) {

@@ -67,7 +67,7 @@ ComputeWetgranScales::ComputeWetgranScales(LAMMPS *lmp, int narg, char **arg) :
 
 void ComputeWetgranScales::init()
 {
-  pair = dynamic_cast<PairWetgran *>(force->pair_match("wetgran", 1, 0));
+  pair = PairWetgran::find(force);
   if (!pair) error->all(FLERR, "Compute wetgran/scales requires pair_style wetgran");
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Compute wetgran/scales requires atom attributes radius and rmass");

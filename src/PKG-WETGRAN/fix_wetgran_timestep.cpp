@@ -99,7 +99,7 @@ int FixWetgranTimestep::setmask()
 
 void FixWetgranTimestep::init()
 {
-  pair = dynamic_cast<PairWetgran *>(force->pair_match("wetgran", 1, 0));
+  pair = PairWetgran::find(force);
   if (!pair)
     error->all(FLERR,
                "Fix wetgran/timestep requires pair_style wetgran, alone or as the only wetgran "

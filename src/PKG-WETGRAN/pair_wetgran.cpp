@@ -15,6 +15,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "suffix.h"
 #include "update.h"
 #include "utils.h"
 #include "wetgran_input.h"
@@ -57,7 +58,7 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
     rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
-    smallest_radius(0.0), warned_long_bridge(false), fix_rigid(nullptr), frozen_bit(0),
+    smallest_radius(0.0), warned_long_bridge(false), warned_serial_suffix(false), fix_rigid(nullptr), frozen_bit(0),
     body_masses_on(false), body_mass(nullptr), nmax_body(0), fix_history(nullptr),
     cell_strain_rate(nullptr), neighprev(0)
 {
@@ -270,6 +271,17 @@ void PairWetgran::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR,
                "Pair wetgran requires ghost atoms to store velocities: use 'comm_modify vel yes'");
+  // -sf omp selects pair wetgran/omp where this build has it (src/PKG-WETGRAN/OPENMP)
+  if (lmp->suffix_enable && !(suffix_flag & Suffix::OMP) && !warned_serial_suffix &&
+      comm->me == 0)
+    for (const char *suffix : {lmp->suffix, lmp->suffix2})
+      if (suffix && strcmp(suffix, "omp") == 0 && !warned_serial_suffix) {
+        warned_serial_suffix = true;
+        error->warning(FLERR,
+                       "Pair wetgran: suffix omp is on, but this build of WETGRAN has no pair "
+                       "wetgran/omp (it needs LAMMPS' OPENMP package): pair wetgran runs one "
+                       "thread per MPI rank");
+      }
   // no energy is tallied, and the history (bridges, springs) advances with every force
   // evaluation: an energy minimisation would stop at once or follow a path-dependent law
   if (update->whichflag == 2)
@@ -827,15 +839,22 @@ WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   The pairs of the neighbor list entries iifrom <= ii < iito, their forces
+   and moments added to f and torque (atom->f and atom->torque, or the
+   arrays of one thread of pair wetgran/omp: the history of a pair lives
+   in the entry of its grain i, so threads over disjoint entries share no
+   history). thr: the thread of pair wetgran/omp, for tally_pair().
+------------------------------------------------------------------------- */
+
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR, bool BODY_MASS>
-void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
+void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *torque,
+                       ThrData *thr)
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
   const bool update_history = update->setupflag == 0;
 
   double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -848,12 +867,11 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
   int **firsttouch = history ? fix_history->firstflag : nullptr;
   double **firsthistory = history ? fix_history->firstvalue : nullptr;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
     const double radi = radius[i];
@@ -914,10 +932,15 @@ void PairWetgran::eval(int /*eflag*/, int /*vflag*/)
       }
       // ev_tally_xyz() takes the force on i and x_i - x_j
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, -fj[0], -fj[1], -fj[2], -delx, -dely,
-                     -delz);
+        tally_pair(i, j, nlocal, newton_pair, -fj[0], -fj[1], -fj[2], -delx, -dely, -delz, thr);
     }
   }
+}
+
+void PairWetgran::tally_pair(int i, int j, int nlocal, int newton_pair, double fx, double fy,
+                             double fz, double delx, double dely, double delz, ThrData * /*thr*/)
+{
+  ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -943,6 +966,19 @@ GrainArrays PairWetgran::grain_arrays() const
 
 void PairWetgran::compute(int eflag, int vflag)
 {
+  begin_compute(eflag, vflag);
+  (this->*compute_kernel)(0, list->inum, atom->f, atom->torque, nullptr);
+  if (vflag_fdotr) virial_fdotr_compute();
+  end_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the work of compute() before and after the pair loop, shared with pair
+   wetgran/omp
+------------------------------------------------------------------------- */
+
+void PairWetgran::begin_compute(int eflag, int vflag)
+{
   ev_init(eflag, vflag);
   // Evaluations that do not advance the history (the setup of a run, the analysis computes,
   // single()) reuse the dh/dt of the last step, unless velocities were set anew since
@@ -951,12 +987,28 @@ void PairWetgran::compute(int eflag, int vflag)
   // grains inserted into an empty box (fix pour): the time step check once they exist
   if (!time_step_checked && atom->natoms > 0) check_time_step();
   if (body_masses_on && neighbor->ago == 0) update_body_masses();
-  (this->*compute_kernel)(eflag, vflag);
-  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairWetgran::end_compute()
+{
   if (fix_history && update->setupflag == 0) {
     fix_history->history_advanced();
     stored_rates_valid = reuse_rates = true;
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairWetgran *PairWetgran::find(Force *force, std::string *keyword)
+{
+  // pair_match() with exact = 1 compares names, no regex
+  for (const char *name : {"wetgran", "wetgran/omp"}) {
+    auto *pair = dynamic_cast<PairWetgran *>(force->pair_match(name, 1, 0));
+    if (!pair) continue;
+    if (keyword) *keyword = name;
+    return pair;
+  }
+  return nullptr;
 }
 
 /* ----------------------------------------------------------------------

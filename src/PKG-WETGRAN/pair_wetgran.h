@@ -33,6 +33,8 @@ PairStyle(wetgran,PairWetgran);
 
 namespace LAMMPS_NS {
 
+class ThrData;    // the thread data of the OPENMP package (pair wetgran/omp)
+
 class PairWetgran : public Pair {
  public:
   PairWetgran(class LAMMPS *);
@@ -88,6 +90,11 @@ class PairWetgran : public Pair {
 
   static constexpr const char *HISTORY_FIX_ID = "WETGRAN_HISTORY";    // stable across restarts
 
+  // pair_style wetgran or its threaded variant wetgran/omp, alone or as the one such
+  // sub-style of pair_style hybrid or hybrid/overlay; null where there is none. keyword: the
+  // style's name there (the sub-style keyword under hybrid).
+  static PairWetgran *find(class Force *, std::string *keyword = nullptr);
+
  protected:
   void allocate();
   void update_radius_range();
@@ -102,9 +109,14 @@ class PairWetgran : public Pair {
   [[noreturn]] void coincident_centres(int, int) const;
   [[noreturn]] void non_finite_force(int, int, double, double) const;
 
+  void begin_compute(int, int);
+  void end_compute();
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
             bool BODY_MASS>
-  void eval(int, int);
+  void eval(int, int, double *const *, double *const *, ThrData *);
+  // the virial of one pair (ev_tally_xyz; pair wetgran/omp: per thread)
+  virtual void tally_pair(int, int, int, int, double, double, double, double, double, double,
+                          ThrData *);
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
             bool BODY_MASS>
@@ -140,7 +152,8 @@ class PairWetgran : public Pair {
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR>
   void bind_kernels();
 
-  using ComputeKernel = void (PairWetgran::*)(int, int);
+  using ComputeKernel = void (PairWetgran::*)(int, int, double *const *, double *const *,
+                                              ThrData *);
   using SingleKernel = void (PairWetgran::*)(int, int, const Wetgran::PairParams &, double *,
                                              Wetgran::PairForces &) const;
   ComputeKernel compute_kernel;
@@ -174,6 +187,7 @@ class PairWetgran : public Pair {
   std::vector<double> minrad, maxrad;    // radius range of each type
   double smallest_radius;                // over all grains (scaled meniscus volume)
   bool warned_long_bridge;               // D_r > R was reported
+  bool warned_serial_suffix;             // suffix omp without pair wetgran/omp was reported
 
   // effective mass of the damping as pair gran/* take it (doc: "Rigid bodies and frozen
   // grains"): the rigid-body fix, the group bits of the fix freeze groups, and the mass of

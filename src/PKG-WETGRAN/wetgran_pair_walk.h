@@ -25,6 +25,8 @@
 #include "wetgran_mechanisms.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 namespace Wetgran {
@@ -48,7 +50,7 @@ namespace Wetgran {
   // sub-style of pair hybrid or hybrid/overlay; else an error naming the compute.
   inline PairWetgran *analysis_pair(LAMMPS *lmp, const char *style)
   {
-    auto *pair = dynamic_cast<PairWetgran *>(lmp->force->pair_match("wetgran", 1, 0));
+    auto *pair = PairWetgran::find(lmp->force);
     if (!pair)
       lmp->error->all(FLERR,
                       "Compute {} requires pair_style wetgran, alone or as the only wetgran "
@@ -86,7 +88,10 @@ namespace Wetgran {
       auto *iskip = new int[ntypes + 1];
       int **ijskip;
       lmp->memory->create(ijskip, ntypes + 1, ntypes + 1, "wetgran:ijskip");
-      char name[] = "wetgran";
+      std::string keyword;
+      PairWetgran::find(lmp->force, &keyword);
+      std::vector<char> name(keyword.begin(), keyword.end());
+      name.push_back('\0');
       bool skip = false;
       for (int j = 0; j <= ntypes; j++) ijskip[0][j] = 0;
       iskip[0] = 0;
@@ -94,7 +99,7 @@ namespace Wetgran {
         ijskip[i][0] = 0;
         iskip[i] = 1;
         for (int j = 1; j <= ntypes; j++) {
-          ijskip[i][j] = hybrid->check_ijtype(i, j, name) ? 0 : 1;
+          ijskip[i][j] = hybrid->check_ijtype(i, j, name.data()) ? 0 : 1;
           if (ijskip[i][j])
             skip = true;
           else

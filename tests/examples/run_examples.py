@@ -7,7 +7,10 @@ thermo line with the example's reference log, log.<version>.<name>.g++.<nprocs>,
 the stated relative/absolute tolerances. With --stock-lmp it also runs each input on one
 rank with the stock LAMMPS and the plugin (auto-loaded through LAMMPS_PLUGIN_PATH) and
 requires the same numbers as the compiled-in run: both ways in expose the same styles and
-give the same results. --update rewrites the reference logs (after a reviewed change).
+give the same results. With --omp N it also runs each input on one rank with `-sf omp -pk
+omp N` (pair wetgran/omp and the other /omp styles) and requires the one-rank numbers
+within the example's tolerances (threads change the order of the force sums, as ranks do).
+--update rewrites the reference logs (after a reviewed change).
 
 Standard library only.
 """
@@ -96,6 +99,8 @@ def main():
     parser.add_argument("--lmp", required=True, help="LAMMPS with WETGRAN compiled in")
     parser.add_argument("--stock-lmp", default="", help="stock LAMMPS for the plugin check")
     parser.add_argument("--plugin", default="", help="wetgranplugin.so")
+    parser.add_argument("--omp", type=int, default=0,
+                        help="also run on one rank with -sf omp -pk omp OMP threads")
     parser.add_argument("--mpirun", default="mpirun")
     parser.add_argument("--workdir", required=True)
     parser.add_argument("--update", action="store_true", help="rewrite the reference logs")
@@ -157,6 +162,19 @@ def main():
                 problems += found
                 checked += 1
                 print(f"{'FAIL' if found else 'ok  '} {name}: {nprocs} ranks == {first} rank")
+
+        if args.omp and not args.update:
+            log = f"log.omp.{name}.{args.omp}"
+            text = run_lammps([args.lmp, "-in", run["input"], "-sf", "omp", "-pk", "omp",
+                               str(args.omp)] + var_args, args.workdir, env, log)
+            if "pair wetgran/omp" not in text:
+                problems.append(f"{name}: -sf omp did not run pair wetgran/omp")
+            first = min(compiled)
+            found = compare(compiled[first], table(text, tolerances, partial), tolerances,
+                            f"{name} omp x{args.omp}")
+            problems += found
+            checked += 1
+            print(f"{'FAIL' if found else 'ok  '} {name}: {args.omp} threads == 1 thread")
 
         if args.stock_lmp and args.plugin and not args.update:
             plugin_env = dict(env)

@@ -3,7 +3,9 @@
 
 Collects the PairStyle/FixStyle/ComputeStyle lines of src/PKG-WETGRAN/*.h, then requires
 that `plugin list` in the stock LAMMPS (plugin auto-loaded through LAMMPS_PLUGIN_PATH)
-and `lmp -h` of the compiled-in build both list every one of them.
+and `lmp -h` of the compiled-in build both list every one of them. The styles of
+src/PKG-WETGRAN/OPENMP/*.h (pair wetgran/omp) are required exactly where that LAMMPS has
+the OPENMP package (its `-h` lists the installed packages), and absent elsewhere.
 
     check_styles.py <package dir> <compiled-in lmp> <stock lmp> <plugin .so>
 """
@@ -13,6 +15,12 @@ import re
 import subprocess
 import sys
 import tempfile
+
+
+def installed_packages(lmp):
+    text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, text=True, check=True).stdout
+    found = re.search(r"^Installed packages:\s*\n\s*\n(.*?)\n\s*\n", text, re.M | re.S)
+    return set(found.group(1).split()) if found else set()
 
 
 def declared_styles(package):
@@ -26,11 +34,14 @@ def declared_styles(package):
 
 def main():
     package, lmp, stock, plugin = sys.argv[1:5]
-    styles = declared_styles(package)
-    if not styles:
+    common = declared_styles(package)
+    if not common:
         print(f"no styles declared in {package}")
         return 1
+    threaded = declared_styles(os.path.join(package, "OPENMP"))
     problems = []
+    # the plugin holds the /omp styles where the stock LAMMPS has OPENMP (CMakeLists.txt)
+    styles = common | threaded if "OPENMP" in installed_packages(stock) else common
 
     env = dict(os.environ, LAMMPS_PLUGIN_PATH=os.path.dirname(os.path.abspath(plugin)))
     with tempfile.TemporaryDirectory() as work:
@@ -46,6 +57,7 @@ def main():
     for style in sorted(loaded - styles):
         problems.append(f"plugin: registers {style[0]} style {style[1]} that no header declares")
 
+    styles = common | threaded if "OPENMP" in installed_packages(lmp) else common
     help_text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, text=True, check=True).stdout
     sections, current = {}, None
     for line in help_text.splitlines():
@@ -63,6 +75,9 @@ def main():
             continue
         if name not in sections.get(kind, set()):
             problems.append(f"compiled in: {kind} style {name} missing from lmp -h")
+    for kind, name in sorted(threaded - styles):
+        if name in sections.get(kind, set()):
+            problems.append(f"compiled in: {kind} style {name} in a LAMMPS without OPENMP")
 
     for p in problems:
         print(p)

@@ -224,6 +224,38 @@ class CampaignFiles(unittest.TestCase):
             wc.claim(wc.load(write_yaml(self.tmp, GOOD.replace("N: 32", "N: 108"))), out)
         self.assertIn("N: 32 there, 108 here", str(ctx.exception))
 
+    def test_threads_per_rank(self):
+        # ranks x threads cores per run: Snakemake's count here, MPI tasks of T CPUs on Slurm,
+        # --threads T for every run, the core-hours of a run over all its cores
+        c = wc.load(write_yaml(self.tmp, GOOD + "ranks: 2\nthreads: 3\n"))
+        self.assertEqual((c.cores("local"), c.cores("slurm")), (6, 1))
+        self.assertEqual((c.resources("slurm")["tasks"], c.resources("slurm")["cpus_per_task"]),
+                         (2, 3))
+        argv = c.run_argv("OUT", "F30V1Vm3", 1)
+        self.assertEqual(argv[argv.index("--np") + 1], "2")
+        self.assertEqual(argv[argv.index("--threads") + 1], "3")
+        one = wc.load(write_yaml(self.tmp, GOOD))
+        self.assertNotIn("--threads", one.run_argv("OUT", "F30V1Vm3", 1))
+        self.assertNotIn("cpus_per_task", one.resources("slurm"))
+        run = os.path.join(self.tmp, "run")
+        os.makedirs(run)
+        with open(os.path.join(run, "states.csv"), "w") as f:
+            f.write("steps,wall_s\n100,1800\n")
+        self.assertAlmostEqual(wc.run_cost(run, c.cores_per_run)["core_hours"], 3.0)
+        # a folder written before the key existed resumes with one thread, not with two
+        out = os.path.join(self.tmp, "out")
+        wc.claim(one, out)
+        with open(os.path.join(out, "campaign.json")) as f:
+            stored = json.load(f)
+        del stored["threads"]
+        with open(os.path.join(out, "campaign.json"), "w") as f:
+            json.dump(stored, f)
+        wc.claim(one, out)
+        with self.assertRaises(wc.CampaignError) as ctx:
+            wc.claim(wc.load(write_yaml(self.tmp, GOOD + "threads: 2\n")), out)
+        self.assertIn("threads: 1 there, 2 here", str(ctx.exception))
+        self.check_bad(GOOD + "threads: 0\n", "threads must be a positive integer")
+
     @unittest.skipUnless(HAVE_SNAKEMAKE, "snakemake not installed (tools/install-deps.sh)")
     def test_dry_run_lists_exactly_the_runs(self):
         out = os.path.join(self.tmp, "out")

@@ -5,11 +5,14 @@ curve (--branch-from) against the same programs run whole; a preparation that mi
 criteria refused, then loaded and marked (--load-unfinished); a rolling-resistance
 aggregate that closes to one cluster and whose stage meets the four criteria recomputed
 from the dumped grains; the isotropic cap (--iso-imax); the cohesionless reference
-(--cohesionless 1) against the wet material's scales and the stress criterion. (Split
+(--cohesionless 1) against the wet material's scales and the stress criterion; OpenMP
+threads (--threads: pair wetgran/omp where the LAMMPS has it). (Split
 from test_wetgran_study.py so that each file runs within its time limit under the
 sanitizers.)"""
 
 import csv
+import glob
+import json
 import math
 import os
 import re
@@ -19,8 +22,12 @@ import unittest
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "python"))
+from wetgran import runner as wl  # noqa: E402
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_runs import HAVE_LMP, STUDY, run_driver  # noqa: E402
+from study_runs import HAVE_LMP, LMP, STUDY, run_driver  # noqa: E402
 
 # the short sample of test_wetgran_study.py: 32 grains, P* = 1, 1.78, 3.16 and back
 SHORT = ["--cells", "2", "--pmin", "1", "--pmax", "3.1622776601683795", "--no-figures"]
@@ -254,3 +261,38 @@ class Cohesionless(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+@unittest.skipUnless(HAVE_LMP, "WETGRAN_LMP (build/lmp) not given")
+class Threads(unittest.TestCase):
+    def test_threads_run_pair_wetgran_omp(self):
+        # --threads 2: every LAMMPS run of the study with -sf omp -pk omp 2, i.e. pair
+        # wetgran/omp on 2 threads; the thread count is a setting of the folder (a resume
+        # with another is refused) and of the preparation (summed in another order, the
+        # aggregation parts); where LAMMPS lacks the OPENMP package, a clear error
+        self.assertFalse(wl.has_style(LMP, "pair", "wetgran/kk"))
+        self.assertTrue(wl.has_style(LMP, "pair", "wetgran"))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "threads")
+            args = ["F30V1Vm3", "--out", out, "--threads", "2"] + SHORT
+            done = run_driver(args)
+            if not wl.has_style(LMP, "pair", "wetgran/omp"):
+                self.assertNotEqual(done.returncode, 0)
+                self.assertIn("has no pair wetgran/omp", done.stderr)
+                return
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(os.path.join(out, "study.json")) as f:
+                self.assertEqual(json.load(f)["threads"], 2)
+            logs = sorted(glob.glob(os.path.join(out, "stages", "*.log")))
+            self.assertGreater(len(logs), 5)
+            for log in logs:
+                with open(log) as f:
+                    text = f.read()
+                self.assertIn("pair wetgran/omp", text, log)
+                self.assertIn("set 2 OpenMP thread(s) per MPI task", text, log)
+            with open(os.path.join(out, "states.csv")) as f:
+                states = list(csv.DictReader(f))
+            self.assertTrue(all(r["equilibrium"] == "1" for r in states), states)
+            again = run_driver(["F30V1Vm3", "--out", out] + SHORT)
+            self.assertNotEqual(again.returncode, 0)
+            self.assertIn("threads", again.stderr)

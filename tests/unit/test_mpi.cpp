@@ -2,6 +2,8 @@
 // run on one rank. Named Mpi* so that the serial ctest entries skip them.
 #include "wetgran_fixture.h"
 
+#include "lammps.h"
+
 #include <gtest/gtest.h>
 
 using namespace wetgran_test;
@@ -99,4 +101,24 @@ TEST(Mpi, TimestepFixTwoRanksMatchOneRank)
   // the smallest critical step over both ranks' contacts (fraction 0.07: dt near the 1e-8 s of
   // the other tests, which keeps the gas within 1e-9 of the one-rank run for 3000 steps)
   EXPECT_LT(two_ranks_against_one("on", "fix dt all wetgran/timestep 10 fraction 0.07"), 1e-9);
+}
+
+TEST(Mpi, TwoRanksTimesTwoThreadsMatchOneRank)
+{
+  // pair wetgran/omp on 2 ranks x 2 threads against pair wetgran on one rank
+  if (!LAMMPS_NS::LAMMPS::is_installed_pkg("OPENMP"))
+    GTEST_SKIP() << "LAMMPS without the OPENMP package";
+  std::vector<double> hybrid;
+  {
+    Sim s(MPI_COMM_WORLD);
+    s.cmds("package omp 2\nsuffix omp\n");
+    wet_gas(s, "on");
+    s.cmd("velocity all set 1.5 0 0 sum yes units box");
+    s.cmd("run 3000");
+    hybrid = state(s);
+  }
+  MPI_Comm one = self_comm();
+  const auto single = run_gas(one, "on", 3000, "velocity all set 1.5 0 0 sum yes units box");
+  MPI_Comm_free(&one);
+  EXPECT_LT(state_difference(hybrid, single), 1e-9);
 }

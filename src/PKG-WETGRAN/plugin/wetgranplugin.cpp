@@ -59,6 +59,12 @@ class Registrar {
     if (std::string(LAMMPS_VERSION) != host->version)
       utils::logmesg(host, "  compiled for LAMMPS version {}, loaded into LAMMPS version {}\n",
                      LAMMPS_VERSION, host->version);
+#if !defined(WETGRAN_PLUGIN_OPENMP)
+    if (LAMMPS::is_installed_pkg("OPENMP"))
+      utils::logmesg(host,
+                     "  pair wetgran/omp is not in this plugin (built for a LAMMPS without the "
+                     "OPENMP package): with -sf omp, pair wetgran runs one thread per MPI rank\n");
+#endif
   }
 
   void add(const char *style, const char *name, lammpsplugin_factory1 *creator)
