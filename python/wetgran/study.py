@@ -190,7 +190,8 @@ def check_settings(manifest, mine, what):
         _write_atomic(manifest, json.dumps(mine, indent=1) + "\n")
         return
     with open(manifest) as f:
-        theirs = {**settings.legacy_values(), **RUN_LEGACY, **json.load(f)}
+        theirs = {**settings.legacy_values(),
+                  **{k: v for k, v in RUN_LEGACY.items() if k in mine}, **json.load(f)}
     lines = differences(theirs, mine)
     if lines:
         raise StudyError(f"{os.path.dirname(manifest)} holds {what} with other settings:\n"
@@ -471,6 +472,7 @@ class Study:
         a.out, a.specimen = folder, recorded.get("specimen")
         a.branch_from = recorded.get("branch_from")
         a.lmp, a.mpirun, a.oversubscribe = paths.default_lmp(), "mpirun", False
+        a.threads = recorded.get("threads", RUN_LEGACY["threads"])
         return cls(a, parse_name(recorded["sample"]))
 
     def adopt_specimen(self):

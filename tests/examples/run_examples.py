@@ -9,7 +9,9 @@ rank with the stock LAMMPS and the plugin (auto-loaded through LAMMPS_PLUGIN_PAT
 requires the same numbers as the compiled-in run: both ways in expose the same styles and
 give the same results. With --omp N it also runs each input on one rank with `-sf omp -pk
 omp N` (pair wetgran/omp and the other /omp styles) and requires the one-rank numbers
-within the example's tolerances (threads change the order of the force sums, as ranks do).
+within the example's tolerances (threads change the order of the force sums, as ranks do),
+unless regression.json says "omp": false (a chaotic example, which is then also compared
+on one rank only).
 --update rewrites the reference logs (after a reviewed change).
 
 Standard library only.
@@ -163,7 +165,7 @@ def main():
                 checked += 1
                 print(f"{'FAIL' if found else 'ok  '} {name}: {nprocs} ranks == {first} rank")
 
-        if args.omp and not args.update:
+        if args.omp and spec.get("omp", True) and not args.update:
             log = f"log.omp.{name}.{args.omp}"
             text = run_lammps([args.lmp, "-in", run["input"], "-sf", "omp", "-pk", "omp",
                                str(args.omp)] + var_args, args.workdir, env, log)
