@@ -58,9 +58,9 @@ PairWetgran::PairWetgran(LAMMPS *lmp) :
     cut(nullptr),
     normal_law(NormalLaw::UNSET), capillary_law(CapillaryLaw::NONE), friction_on(false),
     rpr_on(false), damping_on(false), stored_rates_valid(false), reuse_rates(false),
-    smallest_radius(0.0), warned_long_bridge(false), warned_serial_suffix(false), fix_rigid(nullptr), frozen_bit(0),
-    body_masses_on(false), body_mass(nullptr), nmax_body(0), fix_history(nullptr),
-    cell_strain_rate(nullptr), neighprev(0)
+    smallest_radius(0.0), warned_long_bridge(false), warned_serial_suffix(false),
+    fix_rigid(nullptr), frozen_bit(0), body_masses_on(false), body_mass(nullptr), nmax_body(0),
+    fix_history(nullptr), cell_strain_rate(nullptr), neighprev(0)
 {
   single_enable = 1;
   // the global virial from sum x.f over owned and ghost grains after the force loop (the
