@@ -3,6 +3,10 @@
 # `lammps` target and the style headers are generated again. No source is copied.
 # The result: build/lmp and build/liblammps.so.
 
+# the OpenMP options came to LammpsOptions.cmake after build folders had been configured
+# with them off: those take the file's value, not the one cached before
+unset(BUILD_OMP CACHE)
+unset(PKG_OPENMP CACHE)
 include(${CMAKE_CURRENT_LIST_DIR}/LammpsOptions.cmake)
 # the unit tests run rigid bodies against grains (fix rigid: the effective mass of the
 # damping); the plugin uses no RIGID code, and the stock LAMMPS it loads into needs none
