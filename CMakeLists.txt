@@ -57,12 +57,6 @@ file(GLOB WETGRAN_SOURCES CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/[^.]*.cpp)
 file(GLOB WETGRAN_STYLE_HEADERS CONFIGURE_DEPENDS ${WETGRAN_PACKAGE_DIR}/pair_*.h
   ${WETGRAN_PACKAGE_DIR}/fix_*.h ${WETGRAN_PACKAGE_DIR}/compute_*.h)
 
-# the style list of the plugin (written below, with pair wetgran/omp where it is built)
-set(_style_includes "")
-foreach(_header ${WETGRAN_STYLE_HEADERS})
-  get_filename_component(_name ${_header} NAME)
-  string(APPEND _style_includes "#include \"${_name}\"\n")
-endforeach()
 set(WETGRAN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 
 # --- the plugin -------------------------------------------------------------
@@ -102,12 +96,19 @@ if(WETGRAN_PLUGIN_OPENMP)
   target_include_directories(wetgranplugin PRIVATE ${WETGRAN_OPENMP_DIR} ${LAMMPS_SOURCE_DIR}/OPENMP)
   target_compile_definitions(wetgranplugin PRIVATE WETGRAN_PLUGIN_OPENMP)
   target_link_libraries(wetgranplugin PRIVATE OpenMP::OpenMP_CXX)
-  foreach(_header ${WETGRAN_OPENMP_STYLE_HEADERS})
-    get_filename_component(_name ${_header} NAME)
-    string(APPEND _style_includes "#include \"${_name}\"\n")
-  endforeach()
 endif()
 message(STATUS "WETGRAN plugin: pair wetgran/omp ${WETGRAN_PLUGIN_OPENMP}")
+
+# the style list of the plugin: the styles of the package, and pair wetgran/omp where built
+set(_plugin_style_headers ${WETGRAN_STYLE_HEADERS})
+if(WETGRAN_PLUGIN_OPENMP)
+  list(APPEND _plugin_style_headers ${WETGRAN_OPENMP_STYLE_HEADERS})
+endif()
+set(_style_includes "")
+foreach(_header ${_plugin_style_headers})
+  get_filename_component(_name ${_header} NAME)
+  string(APPEND _style_includes "#include \"${_name}\"\n")
+endforeach()
 file(WRITE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp "${_style_includes}")
 file(COPY_FILE ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h.tmp
   ${WETGRAN_GENERATED_DIR}/wetgran_style_headers.h ONLY_IF_DIFFERENT)

@@ -10,15 +10,15 @@ this machine or on a Slurm cluster, ending in the comparative figures of each se
     wetgran_campaign.py figures  DIR                        ensembles and series figures
 
 Size options (override the campaign file, e.g. to fit a machine): --N N, --specimens S,
---ranks K, --threads T, --pmax P, --series a,b (only these series), --set KEY=VALUE (an option of every
-run, as under options:).
+--ranks K, --threads T, --pmax P, --series a,b (only these series), --set KEY=VALUE (an
+option of every run, as under options:).
 
 A campaign file (YAML; campaigns/*.yaml, doc/campaigns.md) names the campaign, the size of
 every specimen (N grains), the specimens per sample (seeds 1..S), the protocol preset and
-the MPI ranks of each run and the OpenMP threads of each rank (pair wetgran/omp),
-further options of tools/wetgran_study.py for every run, the
-Slurm resources of a run (runtime in minutes, mem_mb), and its series: for each, a title,
-the parameter that varies along it (phi0, v0, vm, mur, mode or poly) and its samples.
+the MPI ranks of each run and the OpenMP threads of each rank (pair wetgran/omp), further
+options of tools/wetgran_study.py for every run, the Slurm resources of a run (runtime in
+minutes, mem_mb), and its series: for each, a title, the parameter that varies along it
+(phi0, v0, vm, mur, mode or poly) and its samples.
 
 The unit of work is one specimen of one sample: tools/wetgran_study.py SAMPLE --seed k in
 DIR/runs/SAMPLE/seed<k> (resumable; its study.json guards the settings). Snakemake
@@ -164,9 +164,6 @@ class Campaign:
         self.ranks = _positive_int(f"{source}: ranks", spec.get("ranks", 1))
         # OpenMP threads per rank (pair wetgran/omp); a run takes ranks x threads cores
         self.threads = _positive_int(f"{source}: threads", spec.get("threads", 1))
-        self.cores_per_run = self.ranks * self.threads
-        self.layout = f"{self.ranks} rank(s)" + (f" x {self.threads} threads"
-                                                  if self.threads > 1 else "")
         self.options = dict(spec.get("options") or {})
         option_argv(self.options, f"{source}: options")    # refuses unknown or managed keys
         cluster = dict(spec.get("cluster") or {})
@@ -310,10 +307,21 @@ class Campaign:
             self._stages[sample] = sum(1 for line in out.getvalue().splitlines()[1:]
                                        if line.strip())
 
+    @property
+    def cores_per_run(self):
+        return self.ranks * self.threads
+
+    @property
+    def layout(self):
+        """The ranks (and threads) of a run, as the messages name them."""
+        return f"{self.ranks} rank(s)" + (f" x {self.threads} threads" if self.threads > 1
+                                          else "")
+
     def resolved(self):
         return {"name": self.name, "description": self.description, "N": self.N,
                 "specimens": self.specimens, "preset": self.preset, "ranks": self.ranks,
-                "threads": self.threads, "options": self.options, "cluster": self.cluster, "series": self.series}
+                "threads": self.threads, "options": self.options, "cluster": self.cluster,
+                "series": self.series}
 
     def cores(self, route):
         """Cores of a run as Snakemake counts them (on Slurm the ranks are MPI tasks, each

@@ -262,25 +262,33 @@ def mpi_binding(np, threads, oversubscribe=False):
     return out
 
 
-_STYLES = {}
+_HELP = {}
 
 
-def has_style(lmp, kind, name):
-    """Whether the LAMMPS binary lists the style in its `-h` output (cached per binary)."""
-    if lmp not in _STYLES:
+def lammps_help(lmp):
+    """What the LAMMPS binary's `-h` lists (cached per binary): {"packages": the installed
+    packages, "styles": {kind: style names}} with kind pair, fix, compute, ... in lower case."""
+    if lmp not in _HELP:
         text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                               text=True).stdout
-        found, current = {}, None
+        packages = re.search(r"^Installed packages:\s*\n\s*\n(.*?)\n\s*\n", text, re.M | re.S)
+        styles, current = {}, None
         for line in text.splitlines():
             header = re.match(r"^\* (\w+) styles", line)
             if header:
-                current = found.setdefault(header.group(1).lower(), set())
+                current = styles.setdefault(header.group(1).lower(), set())
             elif line.startswith(("*", "-")):
                 current = None
             elif current is not None:
                 current.update(line.split())
-        _STYLES[lmp] = found
-    return name in _STYLES[lmp].get(kind, set())
+        _HELP[lmp] = {"packages": set(packages.group(1).split()) if packages else set(),
+                      "styles": styles}
+    return _HELP[lmp]
+
+
+def has_style(lmp, kind, name):
+    """Whether the LAMMPS binary lists the style in its `-h` output."""
+    return name in lammps_help(lmp)["styles"].get(kind, set())
 
 
 # ------------------------------------------------------------------------------ the outcome

@@ -275,12 +275,13 @@ void PairWetgran::init_style()
   if (lmp->suffix_enable && !(suffix_flag & Suffix::OMP) && !warned_serial_suffix &&
       comm->me == 0)
     for (const char *suffix : {lmp->suffix, lmp->suffix2})
-      if (suffix && strcmp(suffix, "omp") == 0 && !warned_serial_suffix) {
+      if (suffix && strcmp(suffix, "omp") == 0) {
         warned_serial_suffix = true;
         error->warning(FLERR,
                        "Pair wetgran: suffix omp is on, but this build of WETGRAN has no pair "
                        "wetgran/omp (it needs LAMMPS' OPENMP package): pair wetgran runs one "
                        "thread per MPI rank");
+        break;
       }
   // no energy is tallied, and the history (bridges, springs) advances with every force
   // evaluation: an energy minimisation would stop at once or follow a path-dependent law
@@ -836,8 +837,6 @@ WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const
     stored_pivot = pivot;
   }
 }
-
-/* ---------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
    The pairs of the neighbor list entries iifrom <= ii < iito, their forces

@@ -26,7 +26,6 @@
 
 #include <cmath>
 #include <string>
-#include <vector>
 
 namespace LAMMPS_NS {
 namespace Wetgran {
@@ -88,10 +87,8 @@ namespace Wetgran {
       auto *iskip = new int[ntypes + 1];
       int **ijskip;
       lmp->memory->create(ijskip, ntypes + 1, ntypes + 1, "wetgran:ijskip");
-      std::string keyword;
+      std::string keyword;    // wetgran or wetgran/omp
       PairWetgran::find(lmp->force, &keyword);
-      std::vector<char> name(keyword.begin(), keyword.end());
-      name.push_back('\0');
       bool skip = false;
       for (int j = 0; j <= ntypes; j++) ijskip[0][j] = 0;
       iskip[0] = 0;
@@ -99,7 +96,7 @@ namespace Wetgran {
         ijskip[i][0] = 0;
         iskip[i] = 1;
         for (int j = 1; j <= ntypes; j++) {
-          ijskip[i][j] = hybrid->check_ijtype(i, j, name.data()) ? 0 : 1;
+          ijskip[i][j] = hybrid->check_ijtype(i, j, keyword.data()) ? 0 : 1;
           if (ijskip[i][j])
             skip = true;
           else

@@ -165,18 +165,23 @@ def main():
                 checked += 1
                 print(f"{'FAIL' if found else 'ok  '} {name}: {nprocs} ranks == {first} rank")
 
+        def against_one_rank(text, tol, label, claim):
+            """The thermo of another run of the input against the compiled-in 1-rank run."""
+            nonlocal problems, checked
+            found = compare(compiled[min(compiled)], table(text, tolerances, partial), tol,
+                            f"{name} {label}")
+            problems += found
+            checked += 1
+            print(f"{'FAIL' if found else 'ok  '} {name}: {claim}")
+
         if args.omp and spec.get("omp", True) and not args.update:
             log = f"log.omp.{name}.{args.omp}"
             text = run_lammps([args.lmp, "-in", run["input"], "-sf", "omp", "-pk", "omp",
                                str(args.omp)] + var_args, args.workdir, env, log)
             if "pair wetgran/omp" not in text:
                 problems.append(f"{name}: -sf omp did not run pair wetgran/omp")
-            first = min(compiled)
-            found = compare(compiled[first], table(text, tolerances, partial), tolerances,
-                            f"{name} omp x{args.omp}")
-            problems += found
-            checked += 1
-            print(f"{'FAIL' if found else 'ok  '} {name}: {args.omp} threads == 1 thread")
+            against_one_rank(text, tolerances, f"omp x{args.omp}",
+                             f"{args.omp} threads == 1 thread")
 
         if args.stock_lmp and args.plugin and not args.update:
             plugin_env = dict(env)
@@ -186,13 +191,8 @@ def main():
                               plugin_env, log)
             if "Loaded 1 plugins" not in text and "Loading plugin" not in text:
                 problems.append(f"{name}: the stock LAMMPS did not load the plugin")
-            tol = {c: spec["plugin_check"] for c in tolerances}
-            first = min(compiled)
-            found = compare(compiled[first], table(text, tolerances, partial), tol,
-                            f"{name} plugin")
-            problems += found
-            checked += 1
-            print(f"{'FAIL' if found else 'ok  '} {name}: plugin in stock LAMMPS == compiled in")
+            against_one_rank(text, {c: spec["plugin_check"] for c in tolerances}, "plugin",
+                             "plugin in stock LAMMPS == compiled in")
 
     for p in problems[:40]:
         print(p)

@@ -16,11 +16,9 @@ import subprocess
 import sys
 import tempfile
 
-
-def installed_packages(lmp):
-    text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, text=True, check=True).stdout
-    found = re.search(r"^Installed packages:\s*\n\s*\n(.*?)\n\s*\n", text, re.M | re.S)
-    return set(found.group(1).split()) if found else set()
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))), "python"))
+from wetgran.runner import lammps_help  # noqa: E402
 
 
 def declared_styles(package):
@@ -41,7 +39,7 @@ def main():
     threaded = declared_styles(os.path.join(package, "OPENMP"))
     problems = []
     # the plugin holds the /omp styles where the stock LAMMPS has OPENMP (CMakeLists.txt)
-    styles = common | threaded if "OPENMP" in installed_packages(stock) else common
+    styles = common | threaded if "OPENMP" in lammps_help(stock)["packages"] else common
 
     env = dict(os.environ, LAMMPS_PLUGIN_PATH=os.path.dirname(os.path.abspath(plugin)))
     with tempfile.TemporaryDirectory() as work:
@@ -57,17 +55,9 @@ def main():
     for style in sorted(loaded - styles):
         problems.append(f"plugin: registers {style[0]} style {style[1]} that no header declares")
 
-    styles = common | threaded if "OPENMP" in installed_packages(lmp) else common
-    help_text = subprocess.run([lmp, "-h"], stdout=subprocess.PIPE, text=True, check=True).stdout
-    sections, current = {}, None
-    for line in help_text.splitlines():
-        header = re.match(r"^\* (\w+) styles", line)
-        if header:
-            current = sections.setdefault(header.group(1).lower(), set())
-        elif line.startswith("*") or line.startswith("-"):
-            current = None
-        elif current is not None:
-            current.update(line.split())
+    compiled_in = lammps_help(lmp)
+    styles = common | threaded if "OPENMP" in compiled_in["packages"] else common
+    sections = compiled_in["styles"]
     for kind, name in sorted(styles):
         # lmp -h hides internal styles (upper-case names such as the history fix); the unit
         # tests, which link the compiled-in library, use that one
