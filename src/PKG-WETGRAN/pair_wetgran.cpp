@@ -644,15 +644,15 @@ double PairWetgran::init_one(int i, int j)
 /* ----------------------------------------------------------------------
    The interaction law of one pair (MODEL 2): the geometry and the bridge
    life cycle, then the mechanisms of an interacting pair. del = x_j - x_i,
-   rsq = |del|^2. History is read from hist and, when advance is true,
+   rsq = |del|^2. History is read from hist and, when g.advance is true,
    advanced in place (never during setup, so that a run continues exactly
    after a restart).
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL, CapillaryLaw CAPILLARY, bool FRICTION, bool RPR, bool BODY_MASS>
 WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, double rsq,
-                                          const GrainArrays &g, const PairParams &p, double *hist,
-                                          bool advance, PairForces &out) const
+                                          const KernelInputs &g, const PairParams &p, double *hist,
+                                          PairForces &out) const
 {
   constexpr bool WET = CAPILLARY != CapillaryLaw::NONE;
   PairMotion m;
@@ -669,8 +669,8 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   // the bridge life cycle (MODEL 2.3): forms at contact, ruptures once h > D_r
   BridgeState bridge;
   if constexpr (WET) {
-    bridge = bridge_life_cycle<CAPILLARY>(p.bridge, hist[layout.bridge] != 0.0, m.ri, m.rj, m.gap);
-    if (advance) hist[layout.bridge] = bridge.present ? 1.0 : 0.0;
+    bridge = bridge_life_cycle<CAPILLARY>(p.bridge, hist[g.slots.bridge] != 0.0, m.ri, m.rj, m.gap);
+    if (g.advance) hist[g.slots.bridge] = bridge.present ? 1.0 : 0.0;
   }
   out.bridged = bridge.present;
   out.interacting = m.contact || bridge.present;
@@ -681,16 +681,18 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   const double *vi = g.v[i], *vj = g.v[j];
   m.wi = g.omega[i];
   m.wj = g.omega[j];
-  m.dt = advance ? update->dt : 0.0;
-  m.spin = m.dt * 0.5 * (dot3(m.wi, n) + dot3(m.wj, n));
+  m.dt = g.dt;
+  const double wsum[3] = {m.wi[0] + m.wj[0], m.wi[1] + m.wj[1], m.wi[2] + m.wj[2]};
+  m.spin = m.dt * 0.5 * dot3(wsum, n);
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
   for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
-  if (cell_strain_rate)
-    for (int k = 0; k < 3; k++) m.vrel[k] += cell_strain_rate[k] * del[k];
+  if (g.cell_strain_rate)
+    for (int k = 0; k < 3; k++) m.vrel[k] += g.cell_strain_rate[k] * del[k];
+  if (g.slots.gap_rate != HistoryLayout::ABSENT) m.gap_rate = dot3(m.vrel, n);    // dh/dt
 
   // the mechanisms (MODEL 2.1-2.5); the overlap of the last step before add_normal stores it
-  const bool track_overlap = layout.overlap_prev != HistoryLayout::ABSENT;
-  const double previous_overlap = track_overlap ? hist[layout.overlap_prev] : 0.0;
+  const bool track_overlap = g.slots.overlap_prev != HistoryLayout::ABSENT;
+  const double previous_overlap = track_overlap ? hist[g.slots.overlap_prev] : 0.0;
   // the masses of the damping: of the rigid bodies the grains belong to, and whether a
   // grain is frozen (then the mobile grain's mass is the effective mass), as pair gran/*
   PairMasses mass{g.rmass[i], g.rmass[j], false, false};
@@ -700,11 +702,11 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
     mass.frozen_i = g.mask[i] & g.frozen_bit;
     mass.frozen_j = g.mask[j] & g.frozen_bit;
   }
-  const double kn = add_normal<NORMAL>(m, p, mass, previous_overlap, hist, advance, out);
+  const double kn = add_normal<NORMAL>(g, m, p, mass, previous_overlap, hist, out);
   if constexpr (WET)
     if (bridge.present) add_capillary<CAPILLARY>(m, p.bridge, bridge.volume, out);
-  if constexpr (FRICTION) add_tangential<NORMAL>(m, p, kn, previous_overlap, hist, advance, out);
-  if constexpr (RPR) add_rolling_pivoting(m, p, hist, advance, out);
+  if constexpr (FRICTION) add_tangential<NORMAL>(g, m, p, kn, previous_overlap, hist, out);
+  if constexpr (RPR) add_rolling_pivoting(g, m, p, hist, out);
 }
 
 /* ----------------------------------------------------------------------
@@ -714,9 +716,10 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL>
-WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairParams &p,
-                                              const PairMasses &mass, double previous_overlap,
-                                              double *hist, bool advance, PairForces &out) const
+WETGRAN_INLINE double PairWetgran::add_normal(const KernelInputs &g, const PairMotion &m,
+                                              const PairParams &p, const PairMasses &mass,
+                                              double previous_overlap, double *hist,
+                                              PairForces &out) const
 {
   double overlap = 0.0, kn = 0.0;
   if (m.contact) {
@@ -727,18 +730,20 @@ WETGRAN_INLINE double PairWetgran::add_normal(const PairMotion &m, const PairPar
     out.fne = e.force;
     kn = e.stiffness;
     out.fn = e.force;
-    if (layout.gap_rate != HistoryLayout::ABSENT) {
-      double gap_rate = dot3(m.vrel, out.n);
-      if (advance)
-        hist[layout.gap_rate] = gap_rate;
-      else if (reuse_rates && previous_overlap > 0.0)
-        gap_rate = hist[layout.gap_rate];
+    if (g.slots.gap_rate != HistoryLayout::ABSENT) {
+      double gap_rate = m.gap_rate;
+      if (g.advance)
+        hist[g.slots.gap_rate] = gap_rate;
+      else if (g.reuse_rates && previous_overlap > 0.0)
+        gap_rate = hist[g.slots.gap_rate];
       out.fn += normal_damping(
           p.damping, effective_mass(mass.i, mass.j, mass.frozen_i, mass.frozen_j), kn, gap_rate);
     }
   }
-  if (advance && layout.overlap_prev != HistoryLayout::ABSENT) hist[layout.overlap_prev] = overlap;
-  if (advance && !m.contact && layout.gap_rate != HistoryLayout::ABSENT) hist[layout.gap_rate] = 0.0;
+  if (g.advance && g.slots.overlap_prev != HistoryLayout::ABSENT)
+    hist[g.slots.overlap_prev] = overlap;
+  if (g.advance && !m.contact && g.slots.gap_rate != HistoryLayout::ABSENT)
+    hist[g.slots.gap_rate] = 0.0;
   return kn;
 }
 
@@ -760,14 +765,15 @@ WETGRAN_INLINE void PairWetgran::add_capillary(const PairMotion &m, const Bridge
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL>
-WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairParams &p,
-                                                double kn, double previous_overlap, double *hist,
-                                                bool advance, PairForces &out) const
+WETGRAN_INLINE void PairWetgran::add_tangential(const KernelInputs &g, const PairMotion &m,
+                                                const PairParams &p, double kn,
+                                                double previous_overlap, double *hist,
+                                                PairForces &out) const
 {
   double *ft = out.ft;
-  double *stored = hist + layout.tangential;
+  double *stored = hist + g.slots.tangential;
   if (!m.contact) {
-    if (advance)
+    if (g.advance)
       for (int k = 0; k < 3; k++) stored[k] = 0.0;
     return;
   }
@@ -778,7 +784,7 @@ WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairP
   if constexpr (NORMAL == NormalLaw::HERTZ) {
     kt = p.kt_ratio * kn;
     // unloading: scale F_T by K_T(new)/K_T(old) = sqrt(overlap/previous overlap)
-    if (advance && out.overlap < previous_overlap) {
+    if (g.advance && out.overlap < previous_overlap) {
       const double scale = std::sqrt(out.overlap / previous_overlap);
       for (int k = 0; k < 3; k++) ft[k] *= scale;
     }
@@ -794,12 +800,15 @@ WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairP
   out.arm_j = lj;
   const double *wi = m.wi, *wj = m.wj, *vrel = m.vrel;
   const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1], li * wi[2] + lj * wj[2]};
+  // its tangential part, projected on the slip itself rather than taken as -dh/dt along n: the
+  // stored F_T is then tangential to the last bit, and the setup of the next run, which
+  // projects it again, reproduces the force of the step before exactly
   double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
                     -vrel[2] + w[0] * n[1] - w[1] * n[0]};
   const double sn = dot3(slip, n);
   for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
   tangential_spring(ft, kt, slip, m.dt, p.mu * out.fne);
-  if (advance)
+  if (g.advance)
     for (int k = 0; k < 3; k++) stored[k] = ft[k];
 }
 
@@ -808,14 +817,14 @@ WETGRAN_INLINE void PairWetgran::add_tangential(const PairMotion &m, const PairP
    (MODEL 2.5); the stored moments are cleared out of contact
 ------------------------------------------------------------------------- */
 
-WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const PairParams &p,
-                                                      double *hist, bool advance,
+WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const KernelInputs &g, const PairMotion &m,
+                                                      const PairParams &p, double *hist,
                                                       PairForces &out) const
 {
-  double *stored_roll = hist + layout.rolling;
-  double &stored_pivot = hist[layout.pivoting];
+  double *stored_roll = hist + g.slots.rolling;
+  double &stored_pivot = hist[g.slots.pivoting];
   if (!m.contact) {
-    if (advance) {
+    if (g.advance) {
       for (int k = 0; k < 3; k++) stored_roll[k] = 0.0;
       stored_pivot = 0.0;
     }
@@ -832,7 +841,7 @@ WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const PairMotion &m, const
   const double pivot_limit = p.mu_pivot * out.fne;
   pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
   for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];
-  if (advance) {
+  if (g.advance) {
     for (int k = 0; k < 3; k++) stored_roll[k] = roll[k];
     stored_pivot = pivot;
   }
@@ -862,7 +871,7 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
   const int nhist = layout.total();
   const bool history = nhist > 0;
 
-  const GrainArrays grains = grain_arrays();
+  const KernelInputs grains = kernel_inputs(update_history);
   int **firsttouch = history ? fix_history->firstflag : nullptr;
   double **firsthistory = history ? fix_history->firstvalue : nullptr;
 
@@ -890,14 +899,14 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
       double reach = radi + radius[j];
       bool bridged = false;
       if constexpr (WET) {
-        bridged = hist[layout.bridge] != 0.0;
+        bridged = hist[grains.slots.bridge] != 0.0;
         reach += p.bridge.creation;
       }
       PairForces out;
       if (bridged || rsq <= reach * reach) {
         const double del[3] = {delx, dely, delz};
         interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, rsq, grains, p, hist,
-                                                              update_history, out);
+                                                              out);
       }
       if (!out.interacting) {
         if (history && touch[jj] && update_history) {
@@ -919,14 +928,21 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
         lever[1] = out.ft[2] * n[0] - out.ft[0] * n[2];
         lever[2] = out.ft[0] * n[1] - out.ft[1] * n[0];
       }
+      // the moment Gamma of rolling and pivoting is 0 without them
       for (int k = 0; k < 3; k++) {
         f[i][k] -= fj[k];
-        torque[i][k] += out.arm_i * lever[k] - out.moment[k];
+        if constexpr (RPR)
+          torque[i][k] += out.arm_i * lever[k] - out.moment[k];
+        else
+          torque[i][k] += out.arm_i * lever[k];
       }
       if (newton_pair || j < nlocal) {
         for (int k = 0; k < 3; k++) {
           f[j][k] += fj[k];
-          torque[j][k] += out.arm_j * lever[k] + out.moment[k];
+          if constexpr (RPR)
+            torque[j][k] += out.arm_j * lever[k] + out.moment[k];
+          else
+            torque[j][k] += out.arm_j * lever[k];
         }
       }
       // ev_tally_xyz() takes the force on i and x_i - x_j
@@ -950,15 +966,18 @@ void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
 {
   const double *xi = atom->x[i], *xj = atom->x[j];
   const double del[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-  interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, dot3(del, del), grain_arrays(),
-                                                        p, hist, false, out);
+  interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, dot3(del, del),
+                                                        kernel_inputs(false), p, hist, out);
 }
 
 /* ---------------------------------------------------------------------- */
 
-GrainArrays PairWetgran::grain_arrays() const
+KernelInputs PairWetgran::kernel_inputs(bool advance) const
 {
-  return {atom->v, atom->omega, atom->radius, atom->rmass, body_mass, atom->mask, frozen_bit};
+  return {atom->v,        atom->omega,        atom->radius,          atom->rmass,
+          body_mass,      atom->mask,         frozen_bit,            layout.offsets(),
+          advance ? update->dt : 0.0,         advance,               reuse_rates,
+          cell_strain_rate};
 }
 
 /* ---------------------------------------------------------------------- */

@@ -67,7 +67,7 @@ class PairWetgran : public Pair {
   // n points from i to j, forces and moments are those on j. Returns false when the pair
   // has history but this rank's neighbor list does not hold the pair (then none is used).
   bool pair_forces(int i, int j, Wetgran::PairForces &out);
-  Wetgran::GrainArrays grain_arrays() const;
+  Wetgran::KernelInputs kernel_inputs(bool) const;
   // the constants of a type pair (valid after init)
   const Wetgran::PairParams &pair_params(int itype, int jtype) const
   {
@@ -120,23 +120,24 @@ class PairWetgran : public Pair {
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
             bool BODY_MASS>
-  WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::GrainArrays &,
-                               const Wetgran::PairParams &, double *, bool,
-                               Wetgran::PairForces &) const;
+  WETGRAN_INLINE void interact(int, int, const double *, double, const Wetgran::KernelInputs &,
+                               const Wetgran::PairParams &, double *, Wetgran::PairForces &) const;
 
   // the mechanisms interact() adds to `out` (MODEL 2.1-2.5)
   template <Wetgran::NormalLaw NORMAL>
-  WETGRAN_INLINE double add_normal(const Wetgran::PairMotion &, const Wetgran::PairParams &,
-                                   const Wetgran::PairMasses &, double, double *, bool,
-                                   Wetgran::PairForces &) const;
+  WETGRAN_INLINE double add_normal(const Wetgran::KernelInputs &, const Wetgran::PairMotion &,
+                                   const Wetgran::PairParams &, const Wetgran::PairMasses &,
+                                   double, double *, Wetgran::PairForces &) const;
   template <Wetgran::CapillaryLaw CAPILLARY>
   WETGRAN_INLINE void add_capillary(const Wetgran::PairMotion &, const Wetgran::Bridge &, double,
                                     Wetgran::PairForces &) const;
   template <Wetgran::NormalLaw NORMAL>
-  WETGRAN_INLINE void add_tangential(const Wetgran::PairMotion &, const Wetgran::PairParams &,
-                                     double, double, double *, bool, Wetgran::PairForces &) const;
-  WETGRAN_INLINE void add_rolling_pivoting(const Wetgran::PairMotion &,
-                                           const Wetgran::PairParams &, double *, bool,
+  WETGRAN_INLINE void add_tangential(const Wetgran::KernelInputs &, const Wetgran::PairMotion &,
+                                     const Wetgran::PairParams &, double, double, double *,
+                                     Wetgran::PairForces &) const;
+  WETGRAN_INLINE void add_rolling_pivoting(const Wetgran::KernelInputs &,
+                                           const Wetgran::PairMotion &,
+                                           const Wetgran::PairParams &, double *,
                                            Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,

@@ -33,6 +33,15 @@ namespace Wetgran {
     int rolling = ABSENT;         // rolling moment on j, 3 values
     int pivoting = ABSENT;        // pivoting moment on j along n, 1 value
 
+    // the offsets alone, which the pair kernel copies once per force evaluation
+    struct Offsets {
+      int bridge, overlap_prev, gap_rate, tangential, rolling, pivoting;
+    };
+    Offsets offsets() const
+    {
+      return {bridge, overlap_prev, gap_rate, tangential, rolling, pivoting};
+    }
+
     // Which slots exist depends only on which mechanisms pair_coeff switched on (a group
     // given or "none"), never on a parameter value fix adapt may change.
     // wet: capillary bridges; damped: normal damping (the setup of a run reuses the last

@@ -100,7 +100,8 @@ namespace Wetgran {
   inline void tangential_spring(double *ft, double kt, const double *slip_rate, double dt,
                                 double limit)
   {
-    for (int k = 0; k < 3; k++) ft[k] += kt * slip_rate[k] * dt;
+    const double kt_dt = kt * dt;
+    for (int k = 0; k < 3; k++) ft[k] += kt_dt * slip_rate[k];
     limit_length(ft, limit);
   }
 
@@ -108,7 +109,8 @@ namespace Wetgran {
   inline void moment_spring(double *moment, double k, const double *rotation_rate, double dt,
                             double limit)
   {
-    for (int m = 0; m < 3; m++) moment[m] += k * rotation_rate[m] * dt;
+    const double k_dt = k * dt;
+    for (int m = 0; m < 3; m++) moment[m] += k_dt * rotation_rate[m];
     limit_length(moment, limit);
   }
 

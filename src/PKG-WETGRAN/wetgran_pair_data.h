@@ -1,15 +1,17 @@
 /* -*- c++ -*- ----------------------------------------------------------
    WETGRAN - wet granular materials for LAMMPS
    The values the pair law of pair_style wetgran works on (MODEL.md section 2):
-   the constants of a type pair (PairParams), the per-atom arrays it reads,
-   the masses of a pair, the geometry and relative motion of an interacting
-   pair (PairMotion) and what the pair exerts (PairForces).
+   the constants of a type pair (PairParams), what it reads once per force
+   evaluation (KernelInputs), the masses of a pair, the geometry and relative
+   motion of an interacting pair (PairMotion) and what the pair exerts
+   (PairForces).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_WETGRAN_PAIR_DATA_H
 #define LMP_WETGRAN_PAIR_DATA_H
 
 #include "wetgran_capillary.h"
+#include "wetgran_history.h"
 
 namespace LAMMPS_NS {
 namespace Wetgran {
@@ -27,8 +29,10 @@ namespace Wetgran {
     Bridge bridge;
   };
 
-  // The per-atom arrays the pair law reads, fetched once per force evaluation.
-  struct GrainArrays {
+  // What the pair law reads besides the values of one pair, fetched once per force evaluation
+  // into a local of the kernel (where no store of the pair loop can alias it): the per-atom
+  // arrays, the history slots, the step and the cell's strain rate.
+  struct KernelInputs {
     const double *const *v;
     const double *const *omega;
     const double *radius;
@@ -38,6 +42,11 @@ namespace Wetgran {
     const double *body_mass;
     const int *mask;
     int frozen_bit;
+    HistoryLayout::Offsets slots;
+    double dt;                        // the step the history advances by (0: only read)
+    bool advance;                     // the history advances (not during setup or single())
+    bool reuse_rates;                 // an evaluation that does not advance reuses dh/dt
+    const double *cell_strain_rate;   // (dL/dt)/L of fix wetgran/cell per axis, or null
   };
 
   // The masses of a pair for its damping (Wetgran::effective_mass): of the grains or of the
@@ -56,6 +65,7 @@ namespace Wetgran {
     bool contact = false;                     // h <= 0
     double dij = 0.0;                         // d_ij
     double vrel[3] = {0.0, 0.0, 0.0};         // v_j - v_i, with the affine cell motion
+    double gap_rate = 0.0;                    // dh/dt = vrel.n
     const double *wi = nullptr, *wj = nullptr;    // angular velocities
     double dt = 0.0;      // the step the history advances by (0 where it is only read)
     double spin = 0.0;    // dt n.(omega_i + omega_j)/2, the spin of the pair about n
