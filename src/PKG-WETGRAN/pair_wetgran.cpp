@@ -682,8 +682,8 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   m.wi = g.omega[i];
   m.wj = g.omega[j];
   m.dt = g.dt;
-  const double wsum[3] = {m.wi[0] + m.wj[0], m.wi[1] + m.wj[1], m.wi[2] + m.wj[2]};
-  m.spin = m.dt * 0.5 * dot3(wsum, n);
+  for (int k = 0; k < 3; k++) m.wsum[k] = m.wi[k] + m.wj[k];
+  m.spin = m.dt * 0.5 * dot3(m.wsum, n);
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
   for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
   if (g.cell_strain_rate)
@@ -791,15 +791,22 @@ WETGRAN_INLINE void PairWetgran::add_tangential(const KernelInputs &g, const Pai
   }
   // velocity of i's contact point relative to j's (MODEL 2.4):
   // v_i - v_j + (l_i w_i + l_j w_j) x n, lever arms l from the centres to the contact
-  // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms")
+  // plane, |r^2 + R_i^2 - R_j^2| / (2 r) for i, kept within [0, R_i] (doc: "Lever arms");
+  // equal radii: the plane halves the distance, r/2 <= R in contact
   const double ri = m.ri, rj = m.rj;
-  const double plane = (m.rsq + ri * ri - rj * rj) * 0.5 * m.rinv;    // signed, from i
-  const double li = std::min(std::fabs(plane), ri);
-  const double lj = std::min(std::fabs(m.r - plane), rj);
+  const double *wi = m.wi, *wj = m.wj, *vrel = m.vrel;
+  double li, lj, w[3];
+  if (ri == rj) {
+    li = lj = 0.5 * m.r;
+    for (int k = 0; k < 3; k++) w[k] = li * m.wsum[k];
+  } else {
+    const double plane = (m.rsq + ri * ri - rj * rj) * 0.5 * m.rinv;    // signed, from i
+    li = std::min(std::fabs(plane), ri);
+    lj = std::min(std::fabs(m.r - plane), rj);
+    for (int k = 0; k < 3; k++) w[k] = li * wi[k] + lj * wj[k];
+  }
   out.arm_i = li;
   out.arm_j = lj;
-  const double *wi = m.wi, *wj = m.wj, *vrel = m.vrel;
-  const double w[3] = {li * wi[0] + lj * wj[0], li * wi[1] + lj * wj[1], li * wi[2] + lj * wj[2]};
   // its tangential part, projected on the slip itself rather than taken as -dh/dt along n: the
   // stored F_T is then tangential to the last bit, and the setup of the next run, which
   // projects it again, reproduces the force of the step before exactly
