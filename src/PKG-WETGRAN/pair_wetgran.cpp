@@ -682,8 +682,10 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   m.wi = g.omega[i];
   m.wj = g.omega[j];
   m.dt = g.dt;
-  for (int k = 0; k < 3; k++) m.wsum[k] = m.wi[k] + m.wj[k];
-  m.spin = m.dt * 0.5 * dot3(m.wsum, n);
+  if constexpr (FRICTION || RPR) {
+    for (int k = 0; k < 3; k++) m.wsum[k] = m.wi[k] + m.wj[k];
+    m.spin = m.dt * 0.5 * dot3(m.wsum, n);
+  }
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
   for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
   if (g.cell_strain_rate)
