@@ -767,10 +767,9 @@ WETGRAN_INLINE void PairWetgran::add_capillary(const PairMotion &m, const Bridge
 ------------------------------------------------------------------------- */
 
 template <NormalLaw NORMAL>
-WETGRAN_INLINE void PairWetgran::add_tangential(const KernelInputs &g, const PairMotion &m,
-                                                const PairParams &p, double kn,
-                                                double previous_overlap, double *hist,
-                                                PairForces &out) const
+WETGRAN_INLINE void
+PairWetgran::add_tangential(const KernelInputs &g, const PairMotion &m, const PairParams &p,
+                            double kn, double previous_overlap, double *hist, PairForces &out) const
 {
   double *ft = out.ft;
   double *stored = hist + g.slots.tangential;
@@ -914,8 +913,7 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
       PairForces out;
       if (bridged || rsq <= reach * reach) {
         const double del[3] = {delx, dely, delz};
-        interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, rsq, grains, p, hist,
-                                                              out);
+        interact<NORMAL, CAPILLARY, FRICTION, RPR, BODY_MASS>(i, j, del, rsq, grains, p, hist, out);
       }
       if (!out.interacting) {
         if (history && touch[jj] && update_history) {
@@ -983,10 +981,10 @@ void PairWetgran::single_pair(int i, int j, const PairParams &p, double *hist,
 
 KernelInputs PairWetgran::kernel_inputs(bool advance) const
 {
-  return {atom->v,        atom->omega,        atom->radius,          atom->rmass,
-          body_mass,      atom->mask,         frozen_bit,            layout.offsets(),
-          advance ? update->dt : 0.0,         advance,               reuse_rates,
-          cell_strain_rate};
+  return {atom->v,     atom->omega,      atom->radius,
+          atom->rmass, body_mass,        atom->mask,
+          frozen_bit,  layout.offsets(), advance ? update->dt : 0.0,
+          advance,     reuse_rates,      cell_strain_rate};
 }
 
 /* ---------------------------------------------------------------------- */

@@ -126,8 +126,8 @@ class PairWetgran : public Pair {
   // the mechanisms interact() adds to `out` (MODEL 2.1-2.5)
   template <Wetgran::NormalLaw NORMAL>
   WETGRAN_INLINE double add_normal(const Wetgran::KernelInputs &, const Wetgran::PairMotion &,
-                                   const Wetgran::PairParams &, const Wetgran::PairMasses &,
-                                   double, double *, Wetgran::PairForces &) const;
+                                   const Wetgran::PairParams &, const Wetgran::PairMasses &, double,
+                                   double *, Wetgran::PairForces &) const;
   template <Wetgran::CapillaryLaw CAPILLARY>
   WETGRAN_INLINE void add_capillary(const Wetgran::PairMotion &, const Wetgran::Bridge &, double,
                                     Wetgran::PairForces &) const;
@@ -136,9 +136,8 @@ class PairWetgran : public Pair {
                                      const Wetgran::PairParams &, double, double, double *,
                                      Wetgran::PairForces &) const;
   WETGRAN_INLINE void add_rolling_pivoting(const Wetgran::KernelInputs &,
-                                           const Wetgran::PairMotion &,
-                                           const Wetgran::PairParams &, double *,
-                                           Wetgran::PairForces &) const;
+                                           const Wetgran::PairMotion &, const Wetgran::PairParams &,
+                                           double *, Wetgran::PairForces &) const;
 
   template <Wetgran::NormalLaw NORMAL, Wetgran::CapillaryLaw CAPILLARY, bool FRICTION, bool RPR,
             bool BODY_MASS>

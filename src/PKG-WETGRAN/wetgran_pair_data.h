@@ -43,10 +43,10 @@ namespace Wetgran {
     const int *mask;
     int frozen_bit;
     HistoryLayout::Offsets slots;
-    double dt;                        // the step the history advances by (0: only read)
-    bool advance;                     // the history advances (not during setup or single())
-    bool reuse_rates;                 // an evaluation that does not advance reuses dh/dt
-    const double *cell_strain_rate;   // (dL/dt)/L of fix wetgran/cell per axis, or null
+    double dt;                         // the step the history advances by (0: only read)
+    bool advance;                      // the history advances (not during setup or single())
+    bool reuse_rates;                  // an evaluation that does not advance reuses dh/dt
+    const double *cell_strain_rate;    // (dL/dt)/L of fix wetgran/cell per axis, or null
   };
 
   // The masses of a pair for its damping (Wetgran::effective_mass): of the grains or of the
