@@ -877,7 +877,8 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
   const int newton_pair = force->newton_pair;
   const int nt = atom->ntypes + 1;
   const int nhist = layout.total();
-  const bool history = nhist > 0;
+  // friction, bridges, rolling and pivoting always have history slots (known at compile time)
+  const bool history = FRICTION || WET || RPR || nhist > 0;
 
   const KernelInputs grains = kernel_inputs(update_history);
   int **firsttouch = history ? fix_history->firstflag : nullptr;
@@ -896,12 +897,13 @@ void PairWetgran::eval(int iifrom, int iito, double *const *f, double *const *to
     const int jnum = numneigh[i];
     int *touch = history ? firsttouch[i] : nullptr;
     double *allhistory = history ? firsthistory[i] : nullptr;
+    const PairParams *params_i = params.data() + itype * nt;    // the type pairs of i
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = x[j][0] - xi, dely = x[j][1] - yi, delz = x[j][2] - zi;
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const PairParams &p = params[itype * nt + type[j]];
+      const PairParams &p = params_i[type[j]];
       double *hist = history ? allhistory + nhist * jj : nullptr;
 
       double reach = radi + radius[j];
