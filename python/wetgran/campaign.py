@@ -678,20 +678,27 @@ def run_hours(campaign, rates, sample, stages_done=0, prepared=False):
     steps = (0 if prepared else r["preparation_steps"]) + r["stage_steps"] * max(
         campaign.stages(sample) - stages_done, 0)
     eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
-    return steps * campaign.N / (rates["grain_steps_per_core_s"] * eff) / 3600
+    return steps * campaign.N / (grain_rate(rates, sample) * eff) / 3600
+
+
+def grain_rate(rates, sample):
+    """Grain-steps per core-second of SAMPLE: its class's where the rates give one."""
+    r = rates.get("classes", {}).get(sample_class(sample), {})
+    return r.get("grain_steps_per_core_s", rates["grain_steps_per_core_s"])
 
 
 def preparation_hours(campaign, rates, sample):
     """Core-hours of one preparation of SAMPLE at the rates."""
     r = rates.get("classes", {}).get(sample_class(sample), rates)
     eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
-    return r["preparation_steps"] * campaign.N / (rates["grain_steps_per_core_s"] * eff) / 3600
+    return r["preparation_steps"] * campaign.N / (grain_rate(rates, sample) * eff) / 3600
 
 
 def estimate(campaign, rates=None):
     """Core-hours of a whole campaign, and the text that states how they were estimated."""
-    rates = rates or dict(RATES, source="the measured F30V1Vm3 rates of RATES "
-                                        "(tools/wetgran_campaign.py)")
+    rates = rates or dict(RATES, source="the measured F30V1Vm3 rates of RATES, with the "
+                                        "RPR class of F30R2V1Vm3 and F30R2V6Vm3 "
+                                        "(python/wetgran/costs.py)")
     per_sample = {x: run_hours(campaign, rates, x) for x in campaign.samples}
     total = sum(per_sample.values()) * campaign.specimens
     shared = campaign.shared_preparations()
@@ -711,6 +718,8 @@ def estimate(campaign, rates=None):
                 if campaign.cores_per_run > 1 else "")
              + "".join(f"; {name}: {k['preparation_steps']:.3g} per preparation, "
                        f"{k['stage_steps']:.3g} per stage"
+                       + (f", {k['grain_steps_per_core_s']:.3g} grain-steps per core-second"
+                          if "grain_steps_per_core_s" in k else "")
                        for name, k in sorted(rates.get("classes", {}).items())),
              (f"shared preparations: {len(takers) * campaign.specimens} ("
               + ", ".join(f"{x} loads the specimens of {source}" for x, source in takers)
