@@ -671,27 +671,31 @@ def measured_rates(out):
 def run_hours(campaign, rates, sample, stages_done=0, prepared=False):
     """Core-hours of (the rest of) one run at the rates (of its sample class if measured);
     a run that takes its specimen from a twin (Campaign.specimen_source) prepares nothing."""
-    r = rates.get("classes", {}).get(sample_class(sample), rates)
     source = campaign.specimen_source(sample)
     if source:
         prepared = True
+    r = sample_rates(rates, sample)
     steps = (0 if prepared else r["preparation_steps"]) + r["stage_steps"] * max(
         campaign.stages(sample) - stages_done, 0)
+    return core_hours(campaign, rates, sample, steps)
+
+
+def sample_rates(rates, sample):
+    """The rates of SAMPLE: those of its class where the rates give one, key by key."""
+    return dict(rates, **rates.get("classes", {}).get(sample_class(sample), {}))
+
+
+def core_hours(campaign, rates, sample, steps):
+    """Core-hours of STEPS steps of a run of SAMPLE at the rates."""
     eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
-    return steps * campaign.N / (grain_rate(rates, sample) * eff) / 3600
-
-
-def grain_rate(rates, sample):
-    """Grain-steps per core-second of SAMPLE: its class's where the rates give one."""
-    r = rates.get("classes", {}).get(sample_class(sample), {})
-    return r.get("grain_steps_per_core_s", rates["grain_steps_per_core_s"])
+    grain_rate = sample_rates(rates, sample)["grain_steps_per_core_s"]
+    return steps * campaign.N / (grain_rate * eff) / 3600
 
 
 def preparation_hours(campaign, rates, sample):
     """Core-hours of one preparation of SAMPLE at the rates."""
-    r = rates.get("classes", {}).get(sample_class(sample), rates)
-    eff = 1.0 if campaign.cores_per_run == 1 else rates["two_rank_efficiency"]
-    return r["preparation_steps"] * campaign.N / (grain_rate(rates, sample) * eff) / 3600
+    return core_hours(campaign, rates, sample,
+                      sample_rates(rates, sample)["preparation_steps"])
 
 
 def estimate(campaign, rates=None):

@@ -681,10 +681,9 @@ WETGRAN_INLINE void PairWetgran::interact(int i, int j, const double *del, doubl
   const double *vi = g.v[i], *vj = g.v[j];
   m.wi = g.omega[i];
   m.wj = g.omega[j];
-  m.dt = g.dt;
   if constexpr (FRICTION || RPR) {
     for (int k = 0; k < 3; k++) m.wsum[k] = m.wi[k] + m.wj[k];
-    m.spin = m.dt * 0.5 * dot3(m.wsum, n);
+    m.spin = g.dt * 0.5 * dot3(m.wsum, n);
   }
   // velocity of j relative to i, including the affine motion of a stress-controlled cell
   for (int k = 0; k < 3; k++) m.vrel[k] = vj[k] - vi[k];
@@ -808,14 +807,14 @@ PairWetgran::add_tangential(const KernelInputs &g, const PairMotion &m, const Pa
   }
   out.arm_i = li;
   out.arm_j = lj;
-  // its tangential part, projected on the slip itself rather than taken as -dh/dt along n: the
-  // stored F_T is then tangential to the last bit, and the setup of the next run, which
+  // the slip's tangential part, projected on the slip itself rather than taken as -dh/dt along
+  // n: the stored F_T is then tangential to the last bit, and the setup of the next run, which
   // projects it again, reproduces the force of the step before exactly
   double slip[3] = {-vrel[0] + w[1] * n[2] - w[2] * n[1], -vrel[1] + w[2] * n[0] - w[0] * n[2],
                     -vrel[2] + w[0] * n[1] - w[1] * n[0]};
   const double sn = dot3(slip, n);
   for (int k = 0; k < 3; k++) slip[k] -= sn * n[k];
-  tangential_spring(ft, kt, slip, m.dt, p.mu * out.fne);
+  tangential_spring(ft, kt, slip, g.dt, p.mu * out.fne);
   if (g.advance)
     for (int k = 0; k < 3; k++) stored[k] = ft[k];
 }
@@ -844,8 +843,8 @@ WETGRAN_INLINE void PairWetgran::add_rolling_pivoting(const KernelInputs &g, con
   double rate[3] = {m.wi[0] - m.wj[0], m.wi[1] - m.wj[1], m.wi[2] - m.wj[2]};
   const double pivot_rate = dot3(rate, n);
   for (int k = 0; k < 3; k++) rate[k] -= pivot_rate * n[k];
-  moment_spring(roll, p.k_roll, rate, m.dt, p.mu_roll * out.fne);
-  double pivot = stored_pivot + p.k_pivot * pivot_rate * m.dt;
+  moment_spring(roll, p.k_roll, rate, g.dt, p.mu_roll * out.fne);
+  double pivot = stored_pivot + p.k_pivot * pivot_rate * g.dt;
   const double pivot_limit = p.mu_pivot * out.fne;
   pivot = std::max(-pivot_limit, std::min(pivot, pivot_limit));
   for (int k = 0; k < 3; k++) out.moment[k] = roll[k] + pivot * n[k];

@@ -68,7 +68,6 @@ namespace Wetgran {
     double gap_rate = 0.0;                    // dh/dt = vrel.n
     const double *wi = nullptr, *wj = nullptr;    // angular velocities
     double wsum[3] = {0.0, 0.0, 0.0};             // omega_i + omega_j
-    double dt = 0.0;      // the step the history advances by (0 where it is only read)
     double spin = 0.0;    // dt n.(omega_i + omega_j)/2, the spin of the pair about n
   };
 
